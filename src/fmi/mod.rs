@@ -1,0 +1,9 @@
+//! A generic FMI 2.0 Co-Simulation layer: it knows nothing about fish.
+//!
+//! A model implements [`slave::Slave`] and declares its variables with
+//! [`define_variables!`](crate::define_variables); this layer does the rest:
+//! the call-sequence state machine, the checks of every argument, logging,
+//! the panic boundary, FMU states and their serialization, and the XML.
+
+pub mod slave;
+pub mod variables;

@@ -1,0 +1,159 @@
+//! The seam between the generic FMI layer and a model: the [`Slave`] trait
+//! and the [`Values`] store that the layer keeps for every variable.
+
+use super::variables::{ModelInfo, Start, ValueReference, VarType};
+
+/// The current value of every variable of an instance, indexed by value
+/// reference, plus the input derivatives set by fmi2SetRealInputDerivatives.
+///
+/// The layer owns it: it fills it with start values, applies the importer's
+/// set calls (after validating them), and answers get calls from it. The
+/// model reads parameters and inputs from it and writes outputs into it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Values {
+    reals: Vec<f64>,
+    integers: Vec<i32>,
+    booleans: Vec<bool>,
+    strings: Vec<String>,
+    /// First time derivative of each Real input (0 unless set by the importer).
+    real_derivatives: Vec<f64>,
+}
+
+impl Values {
+    /// Every variable at its start value (0, false or "" where it has none).
+    pub fn at_start(info: &ModelInfo) -> Self {
+        let n = info.variables.len();
+        let mut values = Values {
+            reals: vec![0.0; n],
+            integers: vec![0; n],
+            booleans: vec![false; n],
+            strings: vec![String::new(); n],
+            real_derivatives: vec![0.0; n],
+        };
+        for (i, v) in info.variables.iter().enumerate() {
+            match v.start {
+                Some(Start::Real(x)) => values.reals[i] = x,
+                Some(Start::Integer(x)) => values.integers[i] = x,
+                Some(Start::Boolean(x)) => values.booleans[i] = x,
+                Some(Start::String(x)) => values.strings[i] = x.to_owned(),
+                None => {}
+            }
+            debug_assert!(match (v.var_type, v.start) {
+                (_, None) => true,
+                (VarType::Real, Some(Start::Real(_))) => true,
+                (VarType::Integer, Some(Start::Integer(_))) => true,
+                (VarType::Boolean, Some(Start::Boolean(_))) => true,
+                (VarType::String, Some(Start::String(_))) => true,
+                _ => false,
+            });
+        }
+        values
+    }
+
+    /// The value of a Real variable.
+    pub fn real(&self, vr: ValueReference) -> f64 {
+        self.reals[vr as usize]
+    }
+
+    /// Sets a Real variable (the layer has validated it; models use this for outputs).
+    pub fn set_real(&mut self, vr: ValueReference, value: f64) {
+        self.reals[vr as usize] = value;
+    }
+
+    /// The value of an Integer variable.
+    pub fn integer(&self, vr: ValueReference) -> i32 {
+        self.integers[vr as usize]
+    }
+
+    /// Sets an Integer variable.
+    pub fn set_integer(&mut self, vr: ValueReference, value: i32) {
+        self.integers[vr as usize] = value;
+    }
+
+    /// The value of a Boolean variable.
+    pub fn boolean(&self, vr: ValueReference) -> bool {
+        self.booleans[vr as usize]
+    }
+
+    /// Sets a Boolean variable.
+    pub fn set_boolean(&mut self, vr: ValueReference, value: bool) {
+        self.booleans[vr as usize] = value;
+    }
+
+    /// The value of a String variable.
+    pub fn string(&self, vr: ValueReference) -> &str {
+        &self.strings[vr as usize]
+    }
+
+    /// Sets a String variable.
+    pub fn set_string(&mut self, vr: ValueReference, value: &str) {
+        value.clone_into(&mut self.strings[vr as usize]);
+    }
+
+    /// The first derivative of a Real input, as set by the importer (0 by default).
+    pub fn real_derivative(&self, vr: ValueReference) -> f64 {
+        self.real_derivatives[vr as usize]
+    }
+
+    /// Sets the first derivative of a Real input.
+    pub fn set_real_derivative(&mut self, vr: ValueReference, value: f64) {
+        self.real_derivatives[vr as usize] = value;
+    }
+
+    /// The Real input `vr` extrapolated `dt` seconds past the communication
+    /// point with its derivative: u + du/dt * dt (FMI 2.0, section 4.2.1).
+    pub fn real_input_at(&self, vr: ValueReference, dt: f64) -> f64 {
+        let i = vr as usize;
+        self.reals[i] + self.real_derivatives[i] * dt
+    }
+}
+
+/// Why a step could not be completed. The layer keeps the last good state.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError {
+    /// The step cannot be taken (for example a non-finite state); the
+    /// importer may retry with a smaller step: reported as fmi2Discard.
+    Discard(String),
+    /// The instance cannot go on: reported as fmi2Error.
+    Error(String),
+}
+
+/// A model behind the generic FMI 2.0 Co-Simulation layer.
+///
+/// The layer checks everything generic (call sequence, value references,
+/// causality and variability, NaN and infinities, min and max) before it
+/// calls these methods, and keeps the [`Values`] store; a model only does
+/// what only it can.
+pub trait Slave: Clone + Send + Sized + 'static {
+    /// The static description of the FMU (the source of modelDescription.xml).
+    fn info() -> &'static ModelInfo;
+
+    /// Model-specific validation of a Real value about to be set (beyond
+    /// finiteness and [min, max], which the layer has checked). An `Err`
+    /// names the problem; the layer rejects the value and keeps the old one.
+    fn check_real(vr: ValueReference, value: f64) -> Result<(), String> {
+        let _ = (vr, value);
+        Ok(())
+    }
+
+    /// Builds the model from the parameters and inputs in `values` at
+    /// `start_time` and writes the initial outputs into `values`. Called at
+    /// fmi2ExitInitializationMode, and in Initialization mode to answer a get
+    /// of a calculated output.
+    fn initialize(values: &mut Values, start_time: f64) -> Result<Self, String>;
+
+    /// Advances from `t` to `t + h`, reading inputs from `values` (with
+    /// [`Values::real_input_at`] where it interpolates) and writing outputs.
+    /// On `Err`, `self` and `values` must be left exactly as they were (the
+    /// step is atomic: integrate into scratch space, commit on success), so
+    /// the layer needs no copy and the hot path allocates nothing.
+    fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), StepError>;
+
+    /// Appends the model's internal state (not the [`Values`]) to `out`, as
+    /// position-independent bytes.
+    fn serialize(&self, out: &mut Vec<u8>);
+
+    /// Rebuilds a model from bytes written by [`Slave::serialize`]; `values`
+    /// have already been restored.
+    fn deserialize(bytes: &[u8], values: &Values) -> Result<Self, String>;
+}

@@ -1,0 +1,328 @@
+//! The variable table: one source of truth for an FMU's interface.
+//!
+//! A model declares its variables once, with [`define_variables!`]; the value
+//! references, the getters and setters, the start values, the
+//! modelDescription.xml and the GUID are all derived from that table.
+
+/// An FMI 2.0 value reference.
+pub type ValueReference = u32;
+
+/// The FMI 2.0 base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+/// FMI 2.0 causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+/// FMI 2.0 variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// A start value (or, for a calculated variable, `None`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'static str),
+}
+
+/// One scalar variable of the FMU.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Variable {
+    /// Unique name, as in modelDescription.xml.
+    pub name: &'static str,
+    /// Base type.
+    pub var_type: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None` where FMI 2.0 forbids the attribute (inputs, independent).
+    pub initial: Option<Initial>,
+    /// Start value; required for inputs, parameters and initial exact/approx.
+    pub start: Option<Start>,
+    /// Unit name, declared in the model's unit table.
+    pub unit: Option<&'static str>,
+    /// Display unit name, declared under `unit` in the unit table.
+    pub display_unit: Option<&'static str>,
+    /// Smallest legal value (Real and Integer only).
+    pub min: Option<f64>,
+    /// Largest legal value (Real and Integer only).
+    pub max: Option<f64>,
+    /// One-line description.
+    pub description: &'static str,
+    /// For outputs: the names of the inputs it depends on directly (feed-through)
+    /// during Step mode.
+    pub depends_on: &'static [&'static str],
+    /// For initial unknowns: the names of the parameters and inputs its value
+    /// depends on during Initialization mode.
+    pub initial_depends_on: &'static [&'static str],
+}
+
+impl Variable {
+    const fn new(
+        name: &'static str,
+        var_type: VarType,
+        causality: Causality,
+        variability: Variability,
+        initial: Option<Initial>,
+        start: Option<Start>,
+    ) -> Self {
+        Variable {
+            name,
+            var_type,
+            causality,
+            variability,
+            initial,
+            start,
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "",
+            depends_on: &[],
+            initial_depends_on: &[],
+        }
+    }
+
+    /// A continuous Real input with its start value.
+    pub const fn real_input(name: &'static str, start: f64) -> Self {
+        Self::new(
+            name,
+            VarType::Real,
+            Causality::Input,
+            Variability::Continuous,
+            None,
+            Some(Start::Real(start)),
+        )
+    }
+
+    /// A fixed Real parameter with its start value.
+    pub const fn real_parameter(name: &'static str, start: f64) -> Self {
+        Self::new(
+            name,
+            VarType::Real,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            Some(Start::Real(start)),
+        )
+    }
+
+    /// A fixed Integer parameter with its start value.
+    pub const fn integer_parameter(name: &'static str, start: i32) -> Self {
+        Self::new(
+            name,
+            VarType::Integer,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            Some(Start::Integer(start)),
+        )
+    }
+
+    /// A fixed Boolean parameter with its start value.
+    pub const fn boolean_parameter(name: &'static str, start: bool) -> Self {
+        Self::new(
+            name,
+            VarType::Boolean,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            Some(Start::Boolean(start)),
+        )
+    }
+
+    /// A continuous Real output computed by the model (initial calculated).
+    pub const fn real_output(name: &'static str) -> Self {
+        Self::new(
+            name,
+            VarType::Real,
+            Causality::Output,
+            Variability::Continuous,
+            Some(Initial::Calculated),
+            None,
+        )
+    }
+
+    /// Sets the unit.
+    pub const fn unit(mut self, unit: &'static str) -> Self {
+        self.unit = Some(unit);
+        self
+    }
+
+    /// Sets the display unit.
+    pub const fn display_unit(mut self, display_unit: &'static str) -> Self {
+        self.display_unit = Some(display_unit);
+        self
+    }
+
+    /// Sets the legal range [min, max].
+    pub const fn range(mut self, min: f64, max: f64) -> Self {
+        self.min = Some(min);
+        self.max = Some(max);
+        self
+    }
+
+    /// Sets the smallest legal value.
+    pub const fn min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
+
+    /// Sets the description.
+    pub const fn describe(mut self, description: &'static str) -> Self {
+        self.description = description;
+        self
+    }
+
+    /// Declares the inputs this output depends on directly.
+    pub const fn depends_on(mut self, inputs: &'static [&'static str]) -> Self {
+        self.depends_on = inputs;
+        self
+    }
+
+    /// Declares what this initial unknown depends on in Initialization mode.
+    pub const fn initial_depends_on(mut self, names: &'static [&'static str]) -> Self {
+        self.initial_depends_on = names;
+        self
+    }
+}
+
+/// Exponents of the SI base units of a unit (FMI 2.0 `BaseUnit`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct BaseUnit {
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub a: i32,
+    pub k: i32,
+    pub mol: i32,
+    pub cd: i32,
+    pub rad: i32,
+}
+
+/// A display unit: value_display = factor * value + offset.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DisplayUnit {
+    pub name: &'static str,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+/// A unit of the model's UnitDefinitions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Unit {
+    pub name: &'static str,
+    pub base: BaseUnit,
+    pub display_units: &'static [DisplayUnit],
+}
+
+/// A log category the FMU declares and supports.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LogCategory {
+    pub name: &'static str,
+    pub description: &'static str,
+}
+
+/// The DefaultExperiment of modelDescription.xml.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+}
+
+/// Everything static about an FMU: the source of modelDescription.xml.
+#[derive(Debug, Clone, Copy)]
+pub struct ModelInfo {
+    pub model_name: &'static str,
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub version: &'static str,
+    /// The variables; a variable's value reference is its index here.
+    pub variables: &'static [Variable],
+    pub units: &'static [Unit],
+    pub log_categories: &'static [LogCategory],
+    pub default_experiment: DefaultExperiment,
+    /// Whether the model uses input derivatives (fmi2SetRealInputDerivatives).
+    pub can_interpolate_inputs: bool,
+    /// Highest order of fmi2GetRealOutputDerivatives supported (0 = none).
+    pub max_output_derivative_order: u32,
+}
+
+/// Declares a model's variables once: an enum whose discriminants are the
+/// value references, and the static table of [`Variable`]s in the same order.
+///
+/// ```
+/// use fish::fmi::variables::Variable;
+/// fish::define_variables! {
+///     /// The example's variables.
+///     pub enum Var: EXAMPLE_VARIABLES {
+///         Gain = Variable::real_parameter("gain", 2.0),
+///         Y = Variable::real_output("y"),
+///     }
+/// }
+/// assert_eq!(Var::Y.vr(), 1);
+/// assert_eq!(EXAMPLE_VARIABLES[1].name, "y");
+/// ```
+#[macro_export]
+macro_rules! define_variables {
+    (
+        $(#[$meta:meta])*
+        $vis:vis enum $Enum:ident : $TABLE:ident {
+            $( $(#[$vmeta:meta])* $Var:ident = $def:expr ),* $(,)?
+        }
+    ) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        #[repr(u32)]
+        $vis enum $Enum {
+            $( $(#[$vmeta])* $Var ),*
+        }
+
+        impl $Enum {
+            /// Every variable, in value-reference order.
+            pub const ALL: &'static [$Enum] = &[$($Enum::$Var),*];
+
+            /// The value reference of this variable.
+            pub const fn vr(self) -> $crate::fmi::variables::ValueReference {
+                self as $crate::fmi::variables::ValueReference
+            }
+
+            /// The table entry of this variable.
+            pub fn variable(self) -> &'static $crate::fmi::variables::Variable {
+                &$TABLE[self as usize]
+            }
+        }
+
+        /// The variable table, indexed by value reference.
+        $vis static $TABLE: &[$crate::fmi::variables::Variable] = &[$($def),*];
+    };
+}

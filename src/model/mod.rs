@@ -1,0 +1,15 @@
+//! The dynamic model of the robotic fish (seed paper, corrected per docs/MODEL.md).
+//!
+//! Pure, safe Rust: no FMI types, no `unsafe`. Modules are named after the physics.
+
+pub mod drag;
+pub mod fish;
+pub mod head;
+pub mod hydrostatics;
+pub mod integrator;
+pub mod kinematics;
+pub mod lighthill;
+pub mod params;
+pub mod servo;
+pub mod tail;
+pub mod wave;
