@@ -1,1 +1,295 @@
-//! (being written)
+//! The fish behind the generic FMI layer: its variable table (the one source
+//! of truth for modelDescription.xml and the value references) and the
+//! adapter from [`Values`] to the model's [`Params`] and [`Inputs`].
+
+use crate::define_variables;
+use crate::fmi::slave::{Slave, StepError, Values};
+use crate::fmi::variables::{
+    BaseUnit, DefaultExperiment, DisplayUnit, LogCategory, ModelInfo, Unit, ValueReference,
+    Variable,
+};
+use crate::model::Params;
+
+const P: Params = Params::DEFAULT;
+
+/// Outputs that depend on no input directly (computed from the state).
+const NONE: &[&str] = &[];
+
+define_variables! {
+    /// The fish's variables; the discriminant is the value reference.
+    pub enum Var: VARIABLES {
+        // ---- inputs ----
+        Tbf = Variable::real_input("tbf", 1.0).unit("Hz").range(0.0, 5.0)
+            .describe("Tail-beat frequency f of the body wave"),
+        Wavelength = Variable::real_input("wavelength", 0.74).unit("m").range(0.05, 100.0)
+            .describe("Wavelength lambda of the body wave (k = 2 pi / lambda)"),
+        ServoVoltage = Variable::real_input("servo_voltage", 6.0).unit("V").range(-1.0, 8.4)
+            .describe("Supply voltage of the tail servos; <= 0 leaves the tail unpowered and free"),
+        AmplitudeScale = Variable::real_input("amplitude_scale", 1.0).range(0.0, 3.0)
+            .describe("Scale A of the body-wave envelope A (c1 x + c2 x^2)"),
+        TailOffset = Variable::real_input("tail_offset", 0.0).unit("rad").display_unit("deg")
+            .range(-0.8, 0.8)
+            .describe("Offset added to the first joint's reference (steering); positive turns toward positive yaw"),
+        Ballast = Variable::real_input("ballast", 0.0).unit("kg").range(-0.5, 0.5)
+            .describe("Ballast mass above neutral buoyancy; positive sinks"),
+        // ---- outputs: pose (NED) and body velocities ----
+        X = Variable::real_output("x").unit("m").describe("North position of the head origin (NED)"),
+        Y = Variable::real_output("y").unit("m").describe("East position of the head origin (NED)"),
+        Z = Variable::real_output("z").unit("m").describe("Depth of the head origin (NED, positive down)"),
+        Roll = Variable::real_output("roll").unit("rad").display_unit("deg").describe("Roll angle phi"),
+        Pitch = Variable::real_output("pitch").unit("rad").display_unit("deg").describe("Pitch angle theta"),
+        Yaw = Variable::real_output("yaw").unit("rad").display_unit("deg").describe("Yaw angle psi"),
+        U = Variable::real_output("u").unit("m/s").display_unit("cm/s").describe("Surge velocity (body x)"),
+        V = Variable::real_output("v").unit("m/s").display_unit("cm/s").describe("Sway velocity (body y)"),
+        W = Variable::real_output("w").unit("m/s").display_unit("cm/s").describe("Heave velocity (body z)"),
+        Pr = Variable::real_output("p").unit("rad/s").display_unit("deg/s").describe("Roll rate"),
+        Qr = Variable::real_output("q").unit("rad/s").display_unit("deg/s").describe("Pitch rate"),
+        Rr = Variable::real_output("r").unit("rad/s").display_unit("deg/s").describe("Yaw rate"),
+        Speed = Variable::real_output("speed").unit("m/s").display_unit("cm/s")
+            .describe("Horizontal speed of the head over ground"),
+        // ---- outputs: forces ----
+        Thrust = Variable::real_output("thrust").unit("N")
+            .describe("Lighthill reactive force on the fish along the head's x axis (forward positive)"),
+        SideForce = Variable::real_output("side_force").unit("N")
+            .describe("Lighthill reactive force on the fish along the head's y axis"),
+        YawMoment = Variable::real_output("yaw_moment").unit("N.m")
+            .describe("Lighthill reactive moment about the head's z axis"),
+        Drag = Variable::real_output("drag").unit("N")
+            .describe("Resistive force along the head's x axis (positive backward)"),
+        // ---- outputs: tail and servos ----
+        Theta1 = Variable::real_output("theta1").unit("rad").display_unit("deg")
+            .describe("Joint angle head-link1 (about the head's z axis)"),
+        Theta2 = Variable::real_output("theta2").unit("rad").display_unit("deg")
+            .describe("Joint angle link1-link2 (about the head's z axis)"),
+        Theta1Ref = Variable::real_output("theta1_ref").unit("rad").display_unit("deg")
+            .describe("Reference of joint 1 (fitted body wave plus tail_offset)"),
+        Theta2Ref = Variable::real_output("theta2_ref").unit("rad").display_unit("deg")
+            .describe("Reference of joint 2 (fitted body wave)"),
+        TailTipLateral = Variable::real_output("tail_tip_lateral").unit("m")
+            .describe("Lateral position of the trailing edge in the head frame (head y axis)"),
+        ServoTorque1 = Variable::real_output("servo_torque1").unit("N.m").describe("Output torque of servo 1"),
+        ServoTorque2 = Variable::real_output("servo_torque2").unit("N.m").describe("Output torque of servo 2"),
+        ServoCurrent1 = Variable::real_output("servo_current1").unit("A").describe("Motor current of servo 1"),
+        ServoCurrent2 = Variable::real_output("servo_current2").unit("A").describe("Motor current of servo 2"),
+        ElectricalPower = Variable::real_output("electrical_power").unit("W")
+            .describe("Electrical power drawn by both servos"),
+        ShaftPower = Variable::real_output("shaft_power").unit("W")
+            .describe("Mechanical power delivered by both servo output shafts"),
+        // ---- parameters: modes ----
+        Clamped = Variable::boolean_parameter("clamped", P.clamped)
+            .describe("Hold the head fixed in a uniform flow (flow tank with a force balance)"),
+        FlowSpeed = Variable::real_parameter("flow_speed", P.flow_speed).unit("m/s").display_unit("cm/s")
+            .range(0.0, 5.0).describe("Speed of the uniform flow from ahead in clamped mode"),
+        IdealServo = Variable::boolean_parameter("ideal_servo", P.ideal_servo)
+            .describe("Joints follow their references exactly; the torque reported is the one needed"),
+        InternalStep = Variable::real_parameter("internal_step", P.internal_step).unit("s")
+            .range(1e-6, 0.05).describe("Internal RK4 step"),
+        // ---- parameters: body wave ----
+        C1 = Variable::real_parameter("c1", P.c1).range(-1.0, 1.0)
+            .describe("Linear coefficient of the body-wave envelope"),
+        C2 = Variable::real_parameter("c2", P.c2).unit("1/m").range(-10.0, 10.0)
+            .describe("Quadratic coefficient of the body-wave envelope"),
+        // ---- parameters: water and body ----
+        WaterDensity = Variable::real_parameter("water_density", P.water_density).unit("kg/m3")
+            .range(500.0, 2000.0).describe("Water density rho"),
+        Gravity = Variable::real_parameter("gravity", P.gravity).unit("m/s2")
+            .range(0.0, 30.0).describe("Gravitational acceleration"),
+        BodyMass = Variable::real_parameter("body_mass", P.body_mass).unit("kg")
+            .range(0.5, 50.0).describe("Total mass at zero ballast (the fish is neutrally buoyant)"),
+        HeadLength = Variable::real_parameter("head_length", P.head_length).unit("m")
+            .range(0.05, 5.0).describe("Length 2a of the prolate-spheroid head"),
+        CgDepth = Variable::real_parameter("cg_depth", P.cg_depth).unit("m")
+            .range(0.0, 0.2).describe("Distance of the centre of gravity below the centre of buoyancy"),
+        RollDamping = Variable::real_parameter("roll_damping", P.roll_damping).unit("N.m.s/rad")
+            .range(0.0, 100.0).describe("Linear roll damping"),
+        PitchDamping = Variable::real_parameter("pitch_damping", P.pitch_damping).unit("N.m.s/rad")
+            .range(0.0, 100.0).describe("Linear pitch damping"),
+        LinearDamping = Variable::real_parameter("linear_damping", P.linear_damping).unit("N.s/m")
+            .range(0.0, 1000.0).describe("Linear damping of surge, sway and heave"),
+        DragCoefficient = Variable::real_parameter("drag_coefficient", P.drag_coefficient)
+            .range(0.0, 5.0).describe("Pressure-drag coefficient of the head on its frontal area"),
+        HeadCrossFlowCoefficient = Variable::real_parameter("head_cross_flow_coefficient", P.head_cross_flow_coefficient)
+            .range(0.0, 5.0).describe("Cross-flow drag coefficient of the head's sections"),
+        TailDragCoefficient = Variable::real_parameter("tail_drag_coefficient", P.tail_drag_coefficient)
+            .range(0.0, 5.0).describe("Cross-flow drag coefficient of the tail's sections"),
+        // ---- parameters: tail ----
+        Link1Length = Variable::real_parameter("link1_length", P.link1_length).unit("m")
+            .range(0.01, 2.0).describe("Length of tail link 1"),
+        Link2Length = Variable::real_parameter("link2_length", P.link2_length).unit("m")
+            .range(0.01, 2.0).describe("Length of tail link 2 (carrying the caudal fin)"),
+        Link1Mass = Variable::real_parameter("link1_mass", P.link1_mass).unit("kg")
+            .range(0.001, 10.0).describe("Mass of tail link 1"),
+        Link2Mass = Variable::real_parameter("link2_mass", P.link2_mass).unit("kg")
+            .range(0.001, 10.0).describe("Mass of tail link 2"),
+        PeduncleDepth = Variable::real_parameter("peduncle_depth", P.peduncle_depth).unit("m")
+            .range(0.001, 1.0).describe("Depth of the tail at the peduncle"),
+        FinSpan = Variable::real_parameter("fin_span", P.fin_span).unit("m")
+            .range(0.001, 1.0).describe("Span s of the caudal fin at the trailing edge"),
+        AddedMassCoefficient = Variable::real_parameter("added_mass_coefficient", P.added_mass_coefficient)
+            .range(0.0, 2.0).describe("Lighthill's beta in m = (pi/4) rho s^2 beta"),
+        // ---- parameters: servos ----
+        ServoKp = Variable::real_parameter("servo_kp", P.servo.kp).unit("V/rad")
+            .range(0.0, 1000.0).describe("Proportional gain of the servos' position loop"),
+        ServoKd = Variable::real_parameter("servo_kd", P.servo.kd).unit("V.s/rad")
+            .range(0.0, 100.0).describe("Derivative gain of the servos' position loop"),
+        ServoResistance = Variable::real_parameter("servo_resistance", P.servo.resistance).unit("Ohm")
+            .range(0.01, 100.0).describe("Armature resistance of the servo motor"),
+        ServoTorqueConstant = Variable::real_parameter("servo_torque_constant", P.servo.torque_constant).unit("N.m/A")
+            .range(0.001, 10.0).describe("Torque constant at the output shaft (includes gear efficiency)"),
+        ServoBackEmfConstant = Variable::real_parameter("servo_back_emf_constant", P.servo.back_emf_constant).unit("V.s/rad")
+            .range(0.001, 10.0).describe("Back-EMF constant at the output shaft"),
+        ServoFrictionTorque = Variable::real_parameter("servo_friction_torque", P.servo.friction_torque).unit("N.m")
+            .range(0.0, 10.0).describe("Coulomb friction torque at the output shaft"),
+        ServoRotorInertia = Variable::real_parameter("servo_rotor_inertia", P.servo.rotor_inertia).unit("kg.m2")
+            .range(0.0, 1.0).describe("Rotor inertia reflected to the output shaft (J_m N^2)"),
+    }
+}
+
+const fn base(kg: i32, m: i32, s: i32, a: i32, rad: i32) -> BaseUnit {
+    BaseUnit {
+        kg,
+        m,
+        s,
+        a,
+        k: 0,
+        mol: 0,
+        cd: 0,
+        rad,
+    }
+}
+
+const fn unit(name: &'static str, base: BaseUnit) -> Unit {
+    Unit {
+        name,
+        base,
+        display_units: &[],
+    }
+}
+
+static UNITS: &[Unit] = &[
+    unit("Hz", base(0, 0, -1, 0, 0)),
+    unit("m", base(0, 1, 0, 0, 0)),
+    unit("1/m", base(0, -1, 0, 0, 0)),
+    unit("s", base(0, 0, 1, 0, 0)),
+    unit("kg", base(1, 0, 0, 0, 0)),
+    unit("kg/m3", base(1, -3, 0, 0, 0)),
+    unit("kg.m2", base(1, 2, 0, 0, 0)),
+    unit("m/s2", base(0, 1, -2, 0, 0)),
+    Unit {
+        name: "rad",
+        base: base(0, 0, 0, 0, 1),
+        display_units: &[DisplayUnit {
+            name: "deg",
+            factor: 180.0 / std::f64::consts::PI,
+            offset: 0.0,
+        }],
+    },
+    Unit {
+        name: "rad/s",
+        base: base(0, 0, -1, 0, 1),
+        display_units: &[DisplayUnit {
+            name: "deg/s",
+            factor: 180.0 / std::f64::consts::PI,
+            offset: 0.0,
+        }],
+    },
+    Unit {
+        name: "m/s",
+        base: base(0, 1, -1, 0, 0),
+        display_units: &[DisplayUnit {
+            name: "cm/s",
+            factor: 100.0,
+            offset: 0.0,
+        }],
+    },
+    unit("N", base(1, 1, -2, 0, 0)),
+    unit("N.m", base(1, 2, -2, 0, 0)),
+    unit("N.s/m", base(1, 0, -1, 0, 0)),
+    unit("N.m.s/rad", base(1, 2, -1, 0, -1)),
+    unit("N.m/A", base(1, 2, -2, -1, 0)),
+    unit("A", base(0, 0, 0, 1, 0)),
+    unit("V", base(1, 2, -3, -1, 0)),
+    unit("V/rad", base(1, 2, -3, -1, -1)),
+    unit("V.s/rad", base(1, 2, -2, -1, -1)),
+    unit("Ohm", base(1, 2, -3, -2, 0)),
+    unit("W", base(1, 2, -3, 0, 0)),
+];
+
+static LOG_CATEGORIES: &[LogCategory] = &[
+    LogCategory {
+        name: "logEvents",
+        description: "Model events: mode changes, clamps and notable physics",
+    },
+    LogCategory {
+        name: "logStatusWarning",
+        description: "Calls that return fmi2Warning",
+    },
+    LogCategory {
+        name: "logStatusDiscard",
+        description: "Calls that return fmi2Discard",
+    },
+    LogCategory {
+        name: "logStatusError",
+        description: "Calls that return fmi2Error",
+    },
+    LogCategory {
+        name: "logStatusFatal",
+        description: "Calls that return fmi2Fatal",
+    },
+    LogCategory {
+        name: "logAll",
+        description: "Every message",
+    },
+    LogCategory {
+        name: "logCalls",
+        description: "A trace of every fmi2 call with its arguments",
+    },
+];
+
+/// The static description of fish.fmu.
+pub static MODEL_INFO: ModelInfo = ModelInfo {
+    model_name: "fish",
+    model_identifier: "fish",
+    description: "Carangiform robotic fish: Fossen 6-DOF head, Kane 2-link tail, Lighthill reactive forces, DC servos",
+    version: env!("CARGO_PKG_VERSION"),
+    variables: VARIABLES,
+    units: UNITS,
+    log_categories: LOG_CATEGORIES,
+    default_experiment: DefaultExperiment {
+        start_time: 0.0,
+        stop_time: 30.0,
+        step_size: 0.01,
+    },
+    can_interpolate_inputs: true,
+    max_output_derivative_order: 0,
+};
+
+/// fish.fmu's model behind the FMI layer. (Adapter being written.)
+#[derive(Debug, Clone)]
+pub struct FishSlave {
+    _private: (),
+}
+
+impl Slave for FishSlave {
+    fn info() -> &'static ModelInfo {
+        &MODEL_INFO
+    }
+
+    fn check_real(_vr: ValueReference, _value: f64) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn initialize(_values: &mut Values, _start_time: f64) -> Result<Self, String> {
+        Err("the fish model is being written".into())
+    }
+
+    fn do_step(&mut self, _values: &mut Values, _t: f64, _h: f64) -> Result<(), StepError> {
+        Err(StepError::Error("the fish model is being written".into()))
+    }
+
+    fn serialize(&self, _out: &mut Vec<u8>) {}
+
+    fn deserialize(_bytes: &[u8], _values: &Values) -> Result<Self, String> {
+        Err("the fish model is being written".into())
+    }
+}

@@ -13,3 +13,4 @@ pub mod params;
 pub mod servo;
 pub mod tail;
 pub mod wave;
+pub use params::Params;

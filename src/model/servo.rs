@@ -21,6 +21,25 @@ pub struct ServoParams {
     pub rotor_inertia: f64,
 }
 
+impl ServoParams {
+    /// Hitec HS-5646WP at 6 V, lumped at the output shaft (data sheet: 0.20 s
+    /// per 60 degrees, 11.3 kg cm stall, 330 mA no-load, 2100 mA stall).
+    /// R = V / I_stall, K_t = tau_stall / I_stall, K_e = (V - R I_nl) / w_nl,
+    /// friction = K_t I_nl. The loop gains and the rotor inertia are not on
+    /// the data sheet: kp saturates the 6 V supply beyond 8.6 degrees of
+    /// error; J_m N^2 = 0.01 kg m2 is mid-range for a servo of this size.
+    pub const HS_5646WP: ServoParams = ServoParams {
+        kp: 40.0,
+        kd: 0.5,
+        resistance: 2.86,
+        torque_constant: 0.528,
+        back_emf_constant: 0.966,
+        friction_torque: 0.528 * 0.33,
+        friction_smoothing_rate: 0.05,
+        rotor_inertia: 0.01,
+    };
+}
+
 /// The servo's electrical and mechanical operating point at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ServoState {
