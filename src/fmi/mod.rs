@@ -5,5 +5,12 @@
 //! the call-sequence state machine, the checks of every argument, logging,
 //! the panic boundary, FMU states and their serialization, and the XML.
 
+pub mod ffi;
+pub mod instance;
+pub mod logging;
+pub mod machine;
 pub mod slave;
+pub mod snapshot;
+#[doc(hidden)]
+pub mod testing;
 pub mod variables;
