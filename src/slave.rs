@@ -5,15 +5,12 @@
 use crate::define_variables;
 use crate::fmi::slave::{Slave, StepError, Values};
 use crate::fmi::variables::{
-    BaseUnit, DefaultExperiment, DisplayUnit, LogCategory, ModelInfo, Unit, ValueReference,
-    Variable,
+    BaseUnit, DefaultExperiment, DisplayUnit, LogCategory, ModelInfo, Unit, Variable,
 };
-use crate::model::Params;
+use crate::model::servo::ServoParams;
+use crate::model::{Fish, Inputs, ModelError, Outputs, Params};
 
 const P: Params = Params::DEFAULT;
-
-/// Outputs that depend on no input directly (computed from the state).
-const NONE: &[&str] = &[];
 
 define_variables! {
     /// The fish's variables; the discriminant is the value reference.
@@ -264,32 +261,214 @@ pub static MODEL_INFO: ModelInfo = ModelInfo {
     max_output_derivative_order: 0,
 };
 
-/// fish.fmu's model behind the FMI layer. (Adapter being written.)
+/// fish.fmu's model behind the FMI layer: a [`Fish`] with two tail links.
 #[derive(Debug, Clone)]
 pub struct FishSlave {
-    _private: (),
+    fish: Fish,
 }
+
+/// The model's parameters from the FMU's parameter values.
+pub fn params_from(values: &Values) -> Params {
+    let r = |v: Var| values.real(v.vr());
+    Params {
+        water_density: r(Var::WaterDensity),
+        gravity: r(Var::Gravity),
+        body_mass: r(Var::BodyMass),
+        head_length: r(Var::HeadLength),
+        cg_depth: r(Var::CgDepth),
+        roll_damping: r(Var::RollDamping),
+        pitch_damping: r(Var::PitchDamping),
+        linear_damping: r(Var::LinearDamping),
+        drag_coefficient: r(Var::DragCoefficient),
+        head_cross_flow_coefficient: r(Var::HeadCrossFlowCoefficient),
+        tail_drag_coefficient: r(Var::TailDragCoefficient),
+        link1_length: r(Var::Link1Length),
+        link2_length: r(Var::Link2Length),
+        link1_mass: r(Var::Link1Mass),
+        link2_mass: r(Var::Link2Mass),
+        peduncle_depth: r(Var::PeduncleDepth),
+        fin_span: r(Var::FinSpan),
+        added_mass_coefficient: r(Var::AddedMassCoefficient),
+        c1: r(Var::C1),
+        c2: r(Var::C2),
+        servo: ServoParams {
+            kp: r(Var::ServoKp),
+            kd: r(Var::ServoKd),
+            resistance: r(Var::ServoResistance),
+            torque_constant: r(Var::ServoTorqueConstant),
+            back_emf_constant: r(Var::ServoBackEmfConstant),
+            friction_torque: r(Var::ServoFrictionTorque),
+            rotor_inertia: r(Var::ServoRotorInertia),
+            ..Params::DEFAULT.servo
+        },
+        clamped: values.boolean(Var::Clamped.vr()),
+        flow_speed: r(Var::FlowSpeed),
+        ideal_servo: values.boolean(Var::IdealServo.vr()),
+        internal_step: r(Var::InternalStep),
+    }
+}
+
+/// The inputs from the FMU's input values, `dt` seconds past the
+/// communication point (extrapolated with the input derivatives), and
+/// their rates.
+fn inputs_from(values: &Values) -> (Inputs, Inputs) {
+    let r = |v: Var| values.real(v.vr());
+    let d = |v: Var| values.real_derivative(v.vr());
+    let inputs = Inputs {
+        tbf: r(Var::Tbf),
+        wavelength: r(Var::Wavelength),
+        servo_voltage: r(Var::ServoVoltage),
+        amplitude_scale: r(Var::AmplitudeScale),
+        tail_offset: r(Var::TailOffset),
+        ballast: r(Var::Ballast),
+    };
+    let rates = Inputs {
+        tbf: d(Var::Tbf),
+        wavelength: d(Var::Wavelength),
+        servo_voltage: d(Var::ServoVoltage),
+        amplitude_scale: d(Var::AmplitudeScale),
+        tail_offset: d(Var::TailOffset),
+        ballast: d(Var::Ballast),
+    };
+    (inputs, rates)
+}
+
+/// Writes the model's outputs into the FMU's output values.
+fn write_outputs(o: &Outputs, values: &mut Values) {
+    let mut set = |v: Var, x: f64| values.set_real(v.vr(), x);
+    set(Var::X, o.eta[0]);
+    set(Var::Y, o.eta[1]);
+    set(Var::Z, o.eta[2]);
+    set(Var::Roll, o.eta[3]);
+    set(Var::Pitch, o.eta[4]);
+    set(Var::Yaw, o.eta[5]);
+    set(Var::U, o.nu[0]);
+    set(Var::V, o.nu[1]);
+    set(Var::W, o.nu[2]);
+    set(Var::Pr, o.nu[3]);
+    set(Var::Qr, o.nu[4]);
+    set(Var::Rr, o.nu[5]);
+    set(Var::Speed, o.speed);
+    set(Var::Thrust, o.thrust());
+    set(Var::SideForce, o.side_force());
+    set(Var::YawMoment, o.yaw_moment());
+    set(Var::Drag, o.drag);
+    set(Var::TailTipLateral, o.tail_tip.y);
+    set(Var::ElectricalPower, o.electrical_power);
+    set(Var::ShaftPower, o.shaft_power);
+    let joint = |i: usize| o.joints.get(i).copied().unwrap_or_default();
+    let (j1, j2) = (joint(0), joint(1));
+    set(Var::Theta1, j1.theta);
+    set(Var::Theta2, j2.theta);
+    set(Var::Theta1Ref, j1.theta_ref);
+    set(Var::Theta2Ref, j2.theta_ref);
+    set(Var::ServoTorque1, j1.servo.torque);
+    set(Var::ServoTorque2, j2.servo.torque);
+    set(Var::ServoCurrent1, j1.servo.current);
+    set(Var::ServoCurrent2, j2.servo.current);
+}
+
+impl FishSlave {
+    /// The model inside (for tests and tools that want more than the outputs).
+    pub fn fish(&self) -> &Fish {
+        &self.fish
+    }
+}
+
+/// Bytes of the serialized model: a version, the time, the grid origin and
+/// the state vector, little-endian (the parameters travel in the Values).
+const SERIAL_VERSION: u32 = 1;
 
 impl Slave for FishSlave {
     fn info() -> &'static ModelInfo {
         &MODEL_INFO
     }
 
-    fn check_real(_vr: ValueReference, _value: f64) -> Result<(), String> {
-        Ok(())
+    fn initialize(values: &mut Values, start_time: f64) -> Result<Self, String> {
+        let params = params_from(values);
+        let mut fish = Fish::new(params).map_err(|e| e.to_string())?;
+        fish.set_time(start_time);
+        let (inputs, _) = inputs_from(values);
+        fish.refresh_outputs(&inputs).map_err(|e| e.to_string())?;
+        write_outputs(fish.outputs(), values);
+        Ok(FishSlave { fish })
     }
 
-    fn initialize(_values: &mut Values, _start_time: f64) -> Result<Self, String> {
-        Err("the fish model is being written".into())
+    fn do_step(&mut self, values: &mut Values, _t: f64, h: f64) -> Result<(), StepError> {
+        let (inputs, rates) = inputs_from(values);
+        match self.fish.advance_interpolated(&inputs, &rates, h) {
+            Ok(()) => {
+                write_outputs(self.fish.outputs(), values);
+                Ok(())
+            }
+            Err(e @ (ModelError::InvalidInput(_) | ModelError::InvalidParameter(_))) => {
+                Err(StepError::Error(e.to_string()))
+            }
+            Err(e) => Err(StepError::Discard(e.to_string())),
+        }
     }
 
-    fn do_step(&mut self, _values: &mut Values, _t: f64, _h: f64) -> Result<(), StepError> {
-        Err(StepError::Error("the fish model is being written".into()))
+    fn serialize(&self, out: &mut Vec<u8>) {
+        out.extend_from_slice(&SERIAL_VERSION.to_le_bytes());
+        out.extend_from_slice(&self.fish.time().to_le_bytes());
+        out.extend_from_slice(&self.fish.grid_origin().to_le_bytes());
+        let y = self.fish.state();
+        out.extend_from_slice(&(y.len() as u64).to_le_bytes());
+        for v in y {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
     }
 
-    fn serialize(&self, _out: &mut Vec<u8>) {}
+    fn deserialize(bytes: &[u8], values: &Values) -> Result<Self, String> {
+        let mut reader = Reader(bytes);
+        let version = u32::from_le_bytes(reader.take()?);
+        if version != SERIAL_VERSION {
+            return Err(format!(
+                "fish state version {version}, expected {SERIAL_VERSION}"
+            ));
+        }
+        let time = f64::from_le_bytes(reader.take()?);
+        let grid_origin = f64::from_le_bytes(reader.take()?);
+        let len = u64::from_le_bytes(reader.take()?);
+        let mut fish = Fish::new(params_from(values)).map_err(|e| e.to_string())?;
+        if len != fish.state().len() as u64 {
+            return Err(format!(
+                "fish state of {len} values, expected {}",
+                fish.state().len()
+            ));
+        }
+        let mut y = Vec::with_capacity(fish.state().len());
+        for _ in 0..len {
+            y.push(f64::from_le_bytes(reader.take()?));
+        }
+        if !reader.0.is_empty() {
+            return Err(format!(
+                "{} unexpected bytes after the fish state",
+                reader.0.len()
+            ));
+        }
+        if !(time.is_finite() && grid_origin.is_finite()) {
+            return Err("non-finite time in the fish state".into());
+        }
+        fish.restore_clock(time, grid_origin);
+        let (inputs, _) = inputs_from(values);
+        fish.set_state(&y, &inputs).map_err(|e| e.to_string())?;
+        Ok(FishSlave { fish })
+    }
+}
 
-    fn deserialize(_bytes: &[u8], _values: &Values) -> Result<Self, String> {
-        Err("the fish model is being written".into())
+/// Reads fixed-size fields from a byte slice, failing on truncation.
+struct Reader<'a>(&'a [u8]);
+
+impl Reader<'_> {
+    fn take<const N: usize>(&mut self) -> Result<[u8; N], String> {
+        if self.0.len() < N {
+            return Err("truncated fish state".into());
+        }
+        let (head, rest) = self.0.split_at(N);
+        self.0 = rest;
+        let mut out = [0u8; N];
+        out.copy_from_slice(head);
+        Ok(out)
     }
 }

@@ -1,1 +1,1266 @@
-//! (being written)
+//! The whole fish: the Fossen head as a 6-DOF floating base, the n-link tail
+//! by Kane's method, fully coupled, with Lighthill's reactive forces, drag,
+//! hydrostatics and the servos; integrated by RK4 on a fixed time grid.
+//!
+//! # Equations of motion
+//!
+//! Generalized speeds u = [nu; dtheta] = [u v w p q r, dtheta_1 .. dtheta_n]
+//! (head body frame, NED). For every link i the spatial velocity of its
+//! proximal joint p_i is V_i = [v_{p_i}; omega_i] = J_i(theta) u with
+//!
+//! ```text
+//! v_{p_i}  = v0 + omega0 x p_i + sum_{j<i} dtheta_j z x (p_i - p_j)
+//! omega_i  = omega0 + (sum_{j<=i} dtheta_j) z
+//! ```
+//!
+//! Kane's equations, sum_i J_i^T (F_i - F*_i) = 0 with the generalized
+//! inertia forces F*_i of each body, give (Kane and Levinson 1985; the head
+//! block in Fossen's form, Fossen 2021 eq. 6.3):
+//!
+//! ```text
+//! M(theta) du/dt = rhs
+//! M   = [M_RB + M_A  0; 0  diag(J_r)] + sum_i J_i^T (Lambda_i + Lambda^A_i) J_i
+//! rhs = [-C_RB(nu) nu - C_A(nu_r) nu_r + tau_D(nu_r) - g(eta); tau_servo]
+//!       + sum_i J_i^T (W_i - B_i)
+//! ```
+//!
+//! where Lambda_i is link i's rigid spatial inertia about p_i, Lambda^A_i its
+//! added mass ([`LinkAddedMass`](super::lighthill::LinkAddedMass)), W_i the
+//! applied wrench (cross-flow drag, and the Lighthill trailing-edge force on
+//! the last link) and B_i the velocity-product (bias) wrench of the rigid
+//! link and of the water it carries (Kirchhoff's equations per link, with
+//! velocities relative to the water). Nothing is dropped: the head-tail
+//! blocks of M give the recoil that the seed paper's block-diagonal model
+//! misses (notes, erratum 7), and the tail's added mass is in M, implicit
+//! (erratum 8). The pose follows from eta_dot = J(eta) nu (Fossen eq. 2.53).
+//!
+//! Prescribed coordinates (the head in clamped mode, the joints with ideal
+//! servos) have known accelerations; their rows of M u_dot = rhs then give
+//! the constraint force or torque needed, which is what is reported.
+
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
+
+use super::drag::{self, HeadDrag};
+use super::head;
+use super::hydrostatics::gvect;
+use super::integrator::{OdeSystem, Rk4};
+use super::kinematics;
+use super::lighthill::trailing_edge_force;
+use super::params::Params;
+use super::servo::{ServoState, servo};
+use super::tail::{Link, Tail};
+use super::wave::{BodyWave, JointReference, fit_joints};
+
+/// The control inputs of the fish. Defaults: the FMU's start values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs {
+    /// Tail-beat frequency f [Hz]. Default 1.
+    pub tbf: f64,
+    /// Wavelength lambda of the body wave [m]. Default 0.74 (one body length).
+    pub wavelength: f64,
+    /// Supply voltage of the servos [V]; <= 0 leaves the tail unpowered. Default 6.
+    pub servo_voltage: f64,
+    /// Scale A of the body-wave envelope [1]. Default 1.
+    pub amplitude_scale: f64,
+    /// Offset added to the first joint's reference [rad]; positive turns the
+    /// fish toward positive yaw. Default 0.
+    pub tail_offset: f64,
+    /// Ballast mass above neutral buoyancy [kg]; positive sinks. Default 0.
+    pub ballast: f64,
+}
+
+impl Inputs {
+    /// The FMU's start values.
+    pub const DEFAULT: Inputs = Inputs {
+        tbf: 1.0,
+        wavelength: 0.74,
+        servo_voltage: 6.0,
+        amplitude_scale: 1.0,
+        tail_offset: 0.0,
+        ballast: 0.0,
+    };
+
+    /// `self + rate * dt`, field by field.
+    fn extrapolate(&self, rate: &Inputs, dt: f64) -> Inputs {
+        Inputs {
+            tbf: self.tbf + rate.tbf * dt,
+            wavelength: self.wavelength + rate.wavelength * dt,
+            servo_voltage: self.servo_voltage + rate.servo_voltage * dt,
+            amplitude_scale: self.amplitude_scale + rate.amplitude_scale * dt,
+            tail_offset: self.tail_offset + rate.tail_offset * dt,
+            ballast: self.ballast + rate.ballast * dt,
+        }
+    }
+
+    /// Rates that are all zero: inputs held constant over a step.
+    pub const CONSTANT: Inputs = Inputs {
+        tbf: 0.0,
+        wavelength: 0.0,
+        servo_voltage: 0.0,
+        amplitude_scale: 0.0,
+        tail_offset: 0.0,
+        ballast: 0.0,
+    };
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+/// Why the model could not be built or advanced.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModelError {
+    /// A parameter is out of its physical range.
+    InvalidParameter(String),
+    /// An input is out of its physical range (non-positive wavelength, ...).
+    InvalidInput(String),
+    /// The state or its derivative became NaN or infinite at this time [s].
+    NonFinite { time: f64 },
+    /// The head pitched to +-90 degrees, where Euler angles are singular.
+    PitchSingularity { time: f64 },
+    /// The mass matrix lost positive definiteness (a degenerate geometry).
+    SingularMassMatrix { time: f64 },
+}
+
+impl std::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ModelError::InvalidParameter(m) => write!(f, "invalid parameter: {m}"),
+            ModelError::InvalidInput(m) => write!(f, "invalid input: {m}"),
+            ModelError::NonFinite { time } => {
+                write!(f, "the state became non-finite at t = {time} s")
+            }
+            ModelError::PitchSingularity { time } => {
+                write!(
+                    f,
+                    "pitch reached +-90 degrees (Euler-angle singularity) at t = {time} s"
+                )
+            }
+            ModelError::SingularMassMatrix { time } => {
+                write!(
+                    f,
+                    "the mass matrix is not positive definite at t = {time} s"
+                )
+            }
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+/// What one joint is doing.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct JointOutput {
+    /// Joint angle theta_i [rad] (about the head's z axis).
+    pub theta: f64,
+    /// Joint rate [rad/s].
+    pub dtheta: f64,
+    /// Reference angle [rad].
+    pub theta_ref: f64,
+    /// The servo's operating point (with ideal servos: the torque needed,
+    /// and zero electrical quantities).
+    pub servo: ServoState,
+}
+
+/// Everything the fish reports at one instant.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Outputs {
+    /// Time [s].
+    pub time: f64,
+    /// Pose eta = [x y z phi theta psi] (NED) [m, rad].
+    pub eta: Vector6<f64>,
+    /// Body velocities nu = [u v w p q r] [m/s, rad/s].
+    pub nu: Vector6<f64>,
+    /// Horizontal speed over ground [m/s].
+    pub speed: f64,
+    /// Lighthill reactive force and moment on the fish about the head origin,
+    /// head frame: [X Y Z K M N] [N, N m].
+    pub reactive: Vector6<f64>,
+    /// Resistive force along the head's x axis, positive backward [N].
+    pub drag: f64,
+    /// Power dissipated by resistive forces (>= 0) [W].
+    pub drag_power: f64,
+    /// Power shed into the wake at the trailing edge, -F_TE . v_TE [W].
+    pub shed_power: f64,
+    /// Mechanical power of all servo shafts, sum tau_i dtheta_i [W].
+    pub shaft_power: f64,
+    /// Electrical power of all servos [W].
+    pub electrical_power: f64,
+    /// Trailing-edge position in the head frame [m].
+    pub tail_tip: Vector3<f64>,
+    /// Trailing-edge velocity relative to the water, head frame [m/s].
+    pub tail_tip_velocity: Vector3<f64>,
+    /// Unit direction of the last link (tailward), head frame.
+    pub last_link_direction: Vector3<f64>,
+    /// The joints, from the head to the TE.
+    pub joints: Vec<JointOutput>,
+}
+
+impl Outputs {
+    /// Thrust: reactive force along the head's x axis, forward positive [N].
+    pub fn thrust(&self) -> f64 {
+        self.reactive[0]
+    }
+
+    /// Side force: reactive force along the head's y axis [N].
+    pub fn side_force(&self) -> f64 {
+        self.reactive[1]
+    }
+
+    /// Yaw moment of the reactive forces about the head's z axis [N m].
+    pub fn yaw_moment(&self) -> f64 {
+        self.reactive[5]
+    }
+}
+
+/// The head: a prolate spheroid sized so that the fish is neutrally buoyant.
+#[derive(Debug, Clone, PartialEq)]
+struct Head {
+    /// Semi-axes a > b [m].
+    a: f64,
+    b: f64,
+    /// Mass without ballast [kg].
+    mass: f64,
+    /// Displaced volume [m3].
+    volume: f64,
+    /// Inertia about the CG [kg m2].
+    inertia: Matrix3<f64>,
+    /// CG and CB in the body frame [m].
+    r_g: Vector3<f64>,
+    r_b: Vector3<f64>,
+    /// Lamb's added mass of the spheroid.
+    added_mass: Matrix6<f64>,
+    drag: HeadDrag,
+}
+
+/// The parts of the model that do not change during a simulation.
+#[derive(Debug, Clone, PartialEq)]
+struct Body {
+    params: Params,
+    tail: Tail,
+    head: Head,
+    lengths: Vec<f64>,
+}
+
+/// Sign of the first joint's reference offset, so that a positive
+/// `tail_offset` turns the fish toward positive yaw (see `steering` test):
+/// the tail deflected to starboard (toward +y, a negative joint angle about
+/// +z) acts like a rudder and thrust vector that yaw the nose to starboard.
+const STEERING_SIGN: f64 = -1.0;
+
+/// Number of head coordinates.
+const NH: usize = 6;
+
+/// Per-link kinematic quantities of one evaluation (head frame).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct LinkKinematics {
+    /// Joint position p_i [m].
+    p: Vector3<f64>,
+    /// Joint velocity relative to the head frame [m/s].
+    p_dot: Vector3<f64>,
+    /// Bias (velocity-product) acceleration of p_i relative to the head frame.
+    p_ddot_bias: Vector3<f64>,
+    /// Link direction e_i and normal n_i.
+    e: Vector3<f64>,
+    n: Vector3<f64>,
+    /// Sum of joint rates up to and including this link [rad/s].
+    omega_rel: f64,
+}
+
+/// Scratch space for one derivative evaluation, allocated once.
+#[derive(Debug, Clone, PartialEq)]
+struct Workspace {
+    mass: DMatrix<f64>,
+    rhs: DVector<f64>,
+    /// Rows of M and rhs of the prescribed coordinates, before elimination.
+    prescribed_mass: DMatrix<f64>,
+    prescribed_rhs: DVector<f64>,
+    jac: DMatrix<f64>,
+    lambda_jac: DMatrix<f64>,
+    udot: DVector<f64>,
+    links: Vec<LinkKinematics>,
+    wave_refs: Vec<JointReference>,
+    theta: Vec<f64>,
+    dtheta: Vec<f64>,
+    ddtheta_ref: Vec<f64>,
+    theta_ref: Vec<f64>,
+    servo: Vec<ServoState>,
+}
+
+impl Workspace {
+    fn new(n: usize) -> Self {
+        let dof = NH + n;
+        Workspace {
+            mass: DMatrix::zeros(dof, dof),
+            rhs: DVector::zeros(dof),
+            prescribed_mass: DMatrix::zeros(dof, dof),
+            prescribed_rhs: DVector::zeros(dof),
+            jac: DMatrix::zeros(6, dof),
+            lambda_jac: DMatrix::zeros(6, dof),
+            udot: DVector::zeros(dof),
+            links: vec![LinkKinematics::default(); n],
+            wave_refs: vec![JointReference::default(); n],
+            theta: vec![0.0; n],
+            dtheta: vec![0.0; n],
+            ddtheta_ref: vec![0.0; n],
+            theta_ref: vec![0.0; n],
+            servo: vec![ServoState::default(); n],
+        }
+    }
+}
+
+/// Index layout of the state vector y = [eta(6), nu(6), theta(n), dtheta(n), phase].
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Layout {
+    n: usize,
+}
+
+impl Layout {
+    const ETA: usize = 0;
+    const NU: usize = 6;
+    const THETA: usize = 12;
+    fn dtheta(&self) -> usize {
+        Self::THETA + self.n
+    }
+    fn phase(&self) -> usize {
+        Self::THETA + 2 * self.n
+    }
+    fn len(&self) -> usize {
+        Self::THETA + 2 * self.n + 1
+    }
+}
+
+/// The robotic fish: parameters, state and the scratch space to advance it.
+#[derive(Debug, Clone)]
+pub struct Fish {
+    body: Body,
+    /// Time [s].
+    time: f64,
+    /// Origin of the internal time grid [s].
+    grid_origin: f64,
+    /// State y (see [`Layout`]).
+    state: Vec<f64>,
+    /// Copy of the state at the start of an advance, to undo a failed one.
+    backup: Vec<f64>,
+    rk4: Rk4,
+    ws: Workspace,
+    outputs: Outputs,
+}
+
+impl Fish {
+    /// The paper's fish (two links from the parameters), at rest at the
+    /// origin at time 0 with the default inputs.
+    pub fn new(params: Params) -> Result<Fish, ModelError> {
+        let links = Link::two_link_tail(&params);
+        Fish::with_links(params, &links)
+    }
+
+    /// A fish with any tail of n >= 1 links, at rest at time 0.
+    pub fn with_links(params: Params, links: &[Link]) -> Result<Fish, ModelError> {
+        params.validate()?;
+        if links.is_empty() {
+            return Err(ModelError::InvalidParameter(
+                "the tail needs at least one link".into(),
+            ));
+        }
+        for (i, l) in links.iter().enumerate() {
+            if !(l.length.is_finite() && l.length > 0.0 && l.mass.is_finite() && l.mass > 0.0) {
+                return Err(ModelError::InvalidParameter(format!(
+                    "link {} needs a positive finite length and mass (got {} m, {} kg)",
+                    i + 1,
+                    l.length,
+                    l.mass
+                )));
+            }
+        }
+        let tail = Tail::new(&params, links);
+        let head = Head::new(&params, tail.mass())?;
+        let n = links.len();
+        let layout = Layout { n };
+        let mut fish = Fish {
+            body: Body {
+                params,
+                tail,
+                head,
+                lengths: links.iter().map(|l| l.length).collect(),
+            },
+            time: 0.0,
+            grid_origin: 0.0,
+            state: vec![0.0; layout.len()],
+            backup: vec![0.0; layout.len()],
+            rk4: Rk4::new(layout.len()),
+            ws: Workspace::new(n),
+            outputs: Outputs {
+                joints: vec![JointOutput::default(); n],
+                ..Outputs::default()
+            },
+        };
+        fish.refresh_outputs(&Inputs::DEFAULT)?;
+        Ok(fish)
+    }
+
+    /// Sets the time (and the origin of the internal step grid) and, in
+    /// ideal-servo mode, places the joints on their references.
+    pub fn set_time(&mut self, t: f64) {
+        self.time = t;
+        self.grid_origin = t;
+    }
+
+    /// Starts the tail on its reference at the current phase (so that an
+    /// ideal-servo or a stiff servo run does not begin with a jerk).
+    pub fn place_tail_on_reference(&mut self, inputs: &Inputs) -> Result<(), ModelError> {
+        let layout = self.layout();
+        let phase = self.state[layout.phase()];
+        let omega = 2.0 * std::f64::consts::PI * inputs.tbf;
+        joint_references(&self.body, inputs, phase, omega, &mut self.ws);
+        for i in 0..layout.n {
+            self.state[Layout::THETA + i] = self.ws.theta_ref[i];
+            self.state[layout.dtheta() + i] = self.ws.dtheta[i];
+        }
+        self.refresh_outputs(inputs)
+    }
+
+    /// Origin of the internal step grid [s].
+    pub fn grid_origin(&self) -> f64 {
+        self.grid_origin
+    }
+
+    /// Restores the clock (time and grid origin), as saved with an FMU state.
+    pub fn restore_clock(&mut self, time: f64, grid_origin: f64) {
+        self.time = time;
+        self.grid_origin = grid_origin;
+    }
+
+    /// Number of tail links n.
+    pub fn links(&self) -> usize {
+        self.body.tail.len()
+    }
+
+    /// Current time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &Params {
+        &self.body.params
+    }
+
+    /// The state vector y = [eta(6), nu(6), theta(n), dtheta(n), phase].
+    pub fn state(&self) -> &[f64] {
+        &self.state
+    }
+
+    /// Replaces the state vector (same length as [`Fish::state`]); the
+    /// outputs are refreshed for `inputs`.
+    pub fn set_state(&mut self, y: &[f64], inputs: &Inputs) -> Result<(), ModelError> {
+        if y.len() != self.state.len() {
+            return Err(ModelError::InvalidInput(format!(
+                "state of length {} given, {} expected",
+                y.len(),
+                self.state.len()
+            )));
+        }
+        if y.iter().any(|v| !v.is_finite()) {
+            return Err(ModelError::NonFinite { time: self.time });
+        }
+        let saved = std::mem::replace(&mut self.state, y.to_vec());
+        let result = self.refresh_outputs(inputs);
+        if result.is_err() {
+            self.state = saved;
+        }
+        result
+    }
+
+    /// The outputs at the current time (as of the last advance or refresh).
+    pub fn outputs(&self) -> &Outputs {
+        &self.outputs
+    }
+
+    /// Head semi-axes (a, b) [m], derived for neutral buoyancy.
+    pub fn head_semi_axes(&self) -> (f64, f64) {
+        (self.body.head.a, self.body.head.b)
+    }
+
+    /// The mass matrix M(theta) of the current configuration (for tests of
+    /// its symmetry and definiteness).
+    pub fn mass_matrix(&mut self, inputs: &Inputs) -> Result<DMatrix<f64>, ModelError> {
+        let mut dy = vec![0.0; self.state.len()];
+        let mut sys = Dynamics {
+            body: &self.body,
+            ws: &mut self.ws,
+            inputs: *inputs,
+            rates: Inputs::CONSTANT,
+            t0: self.time,
+            record: None,
+        };
+        sys.assemble(self.time, &self.state)?;
+        let _ = &mut dy;
+        Ok(sys.ws.mass.clone())
+    }
+
+    fn layout(&self) -> Layout {
+        Layout {
+            n: self.body.tail.len(),
+        }
+    }
+
+    /// Advances the fish by `h` seconds with inputs held constant.
+    pub fn advance(&mut self, inputs: &Inputs, h: f64) -> Result<(), ModelError> {
+        self.advance_interpolated(inputs, &Inputs::CONSTANT, h)
+    }
+
+    /// Advances the fish by `h` seconds (any h > 0: whole internal steps on
+    /// the grid plus partial steps, landing exactly at t + h) with inputs
+    /// `inputs + rates * (t' - t)`. The step is atomic: on error, the fish is
+    /// left exactly as it was.
+    pub fn advance_interpolated(
+        &mut self,
+        inputs: &Inputs,
+        rates: &Inputs,
+        h: f64,
+    ) -> Result<(), ModelError> {
+        if !(h.is_finite() && h >= 0.0) {
+            return Err(ModelError::InvalidInput(format!(
+                "step size {h} s must be finite and >= 0"
+            )));
+        }
+        validate_inputs(inputs)?;
+        validate_inputs(&inputs.extrapolate(rates, h))?;
+        let t0 = self.time;
+        self.backup.copy_from_slice(&self.state);
+        let mut sys = Dynamics {
+            body: &self.body,
+            ws: &mut self.ws,
+            inputs: *inputs,
+            rates: *rates,
+            t0,
+            record: None,
+        };
+        let dt = self.body.params.internal_step;
+        let result = self
+            .rk4
+            .advance(&mut sys, self.grid_origin, dt, t0, &mut self.state, h)
+            .and_then(|t_end| {
+                if self.state.iter().any(|v| !v.is_finite()) {
+                    return Err(ModelError::NonFinite { time: t_end });
+                }
+                Ok(t_end)
+            });
+        let t_end = match result {
+            Ok(t_end) => t_end,
+            Err(e) => {
+                self.state.copy_from_slice(&self.backup);
+                return Err(e);
+            }
+        };
+        self.time = t_end;
+        let end_inputs = inputs.extrapolate(rates, h);
+        if let Err(e) = self.refresh_outputs(&end_inputs) {
+            self.state.copy_from_slice(&self.backup);
+            self.time = t0;
+            return Err(e);
+        }
+        Ok(())
+    }
+
+    /// Recomputes the outputs at the current state for `inputs`.
+    pub fn refresh_outputs(&mut self, inputs: &Inputs) -> Result<(), ModelError> {
+        let mut dy = std::mem::take(&mut self.outputs.joints);
+        let mut record = Outputs {
+            joints: std::mem::take(&mut dy),
+            ..Outputs::default()
+        };
+        let mut scratch = vec![0.0; self.state.len()];
+        let mut sys = Dynamics {
+            body: &self.body,
+            ws: &mut self.ws,
+            inputs: *inputs,
+            rates: Inputs::CONSTANT,
+            t0: self.time,
+            record: Some(&mut record),
+        };
+        let result = sys.derivative(self.time, &self.state, &mut scratch);
+        match result {
+            Ok(()) => {
+                record.time = self.time;
+                self.outputs = record;
+                Ok(())
+            }
+            Err(e) => {
+                self.outputs.joints = record.joints;
+                Err(e)
+            }
+        }
+    }
+}
+
+impl Params {
+    /// Checks every parameter's physical range; the error names the first
+    /// offending parameter.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let positive = [
+            ("water_density", self.water_density),
+            ("body_mass", self.body_mass),
+            ("head_length", self.head_length),
+            ("link1_length", self.link1_length),
+            ("link2_length", self.link2_length),
+            ("link1_mass", self.link1_mass),
+            ("link2_mass", self.link2_mass),
+            ("peduncle_depth", self.peduncle_depth),
+            ("fin_span", self.fin_span),
+            ("internal_step", self.internal_step),
+            ("servo_resistance", self.servo.resistance),
+            ("servo_torque_constant", self.servo.torque_constant),
+            ("servo_back_emf_constant", self.servo.back_emf_constant),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(ModelError::InvalidParameter(format!(
+                    "{name} = {v} must be finite and > 0"
+                )));
+            }
+        }
+        let non_negative = [
+            ("gravity", self.gravity),
+            ("cg_depth", self.cg_depth),
+            ("roll_damping", self.roll_damping),
+            ("pitch_damping", self.pitch_damping),
+            ("linear_damping", self.linear_damping),
+            ("drag_coefficient", self.drag_coefficient),
+            (
+                "head_cross_flow_coefficient",
+                self.head_cross_flow_coefficient,
+            ),
+            ("tail_drag_coefficient", self.tail_drag_coefficient),
+            ("added_mass_coefficient", self.added_mass_coefficient),
+            ("flow_speed", self.flow_speed),
+            ("servo_kp", self.servo.kp),
+            ("servo_kd", self.servo.kd),
+            ("servo_friction_torque", self.servo.friction_torque),
+            ("servo_rotor_inertia", self.servo.rotor_inertia),
+        ];
+        for (name, v) in non_negative {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(ModelError::InvalidParameter(format!(
+                    "{name} = {v} must be finite and >= 0"
+                )));
+            }
+        }
+        for (name, v) in [
+            ("c1", self.c1),
+            ("c2", self.c2),
+            (
+                "servo_friction_smoothing_rate",
+                self.servo.friction_smoothing_rate,
+            ),
+        ] {
+            if !v.is_finite() {
+                return Err(ModelError::InvalidParameter(format!(
+                    "{name} = {v} must be finite"
+                )));
+            }
+        }
+        if !(self.servo.friction_smoothing_rate > 0.0) {
+            return Err(ModelError::InvalidParameter(
+                "the friction smoothing rate must be > 0".into(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Checks the inputs' physical ranges (the FMU's table has the same limits).
+fn validate_inputs(i: &Inputs) -> Result<(), ModelError> {
+    let all = [
+        ("tbf", i.tbf),
+        ("wavelength", i.wavelength),
+        ("servo_voltage", i.servo_voltage),
+        ("amplitude_scale", i.amplitude_scale),
+        ("tail_offset", i.tail_offset),
+        ("ballast", i.ballast),
+    ];
+    for (name, v) in all {
+        if !v.is_finite() {
+            return Err(ModelError::InvalidInput(format!(
+                "{name} = {v} must be finite"
+            )));
+        }
+    }
+    if i.tbf < 0.0 {
+        return Err(ModelError::InvalidInput(format!(
+            "tbf = {} Hz must be >= 0",
+            i.tbf
+        )));
+    }
+    if !(i.wavelength > 0.0) {
+        return Err(ModelError::InvalidInput(format!(
+            "wavelength = {} m must be > 0",
+            i.wavelength
+        )));
+    }
+    Ok(())
+}
+
+impl Head {
+    /// Sizes the spheroid for neutral buoyancy: the links are neutrally
+    /// buoyant, so the head displaces the water of its own mass,
+    /// (4/3) pi a b^2 rho = m_head.
+    fn new(p: &Params, tail_mass: f64) -> Result<Head, ModelError> {
+        let mass = p.body_mass - tail_mass;
+        if !(mass > 0.0) {
+            return Err(ModelError::InvalidParameter(format!(
+                "body_mass = {} kg must exceed the tail's {} kg",
+                p.body_mass, tail_mass
+            )));
+        }
+        let a = 0.5 * p.head_length;
+        let volume = mass / p.water_density;
+        let b = (3.0 * volume / (4.0 * std::f64::consts::PI * a)).sqrt();
+        if !(b < a) {
+            return Err(ModelError::InvalidParameter(format!(
+                "the head must be a prolate spheroid: head_length = {} m gives a = {a} m, \
+                 but neutral buoyancy needs b = {b} m",
+                p.head_length
+            )));
+        }
+        let drag = HeadDrag {
+            rho: p.water_density,
+            cd: p.drag_coefficient,
+            cd_cross: p.head_cross_flow_coefficient,
+            a,
+            b,
+            linear: [
+                p.linear_damping,
+                p.linear_damping,
+                p.linear_damping,
+                p.roll_damping,
+                p.pitch_damping,
+                0.0,
+            ],
+        };
+        Ok(Head {
+            a,
+            b,
+            mass,
+            volume,
+            inertia: head::ellipsoid_inertia(mass, a, b),
+            r_g: Vector3::new(0.0, 0.0, p.cg_depth),
+            r_b: Vector3::zeros(),
+            added_mass: head::spheroid_added_mass(p.water_density, a, b),
+            drag,
+        })
+    }
+}
+
+/// Joint references, their rates and accelerations at `phase`, written to
+/// `ws.theta_ref`, `ws.dtheta` (reference rates) and `ws.ddtheta_ref`.
+///
+/// The wave module fits the links to the wave in the (xi, h) plane, where xi
+/// runs tailward (-x) and h to starboard (+y): counter-clockwise there is a
+/// rotation about -z, so a joint angle about +z is minus the fitted angle.
+fn joint_references(body: &Body, inputs: &Inputs, phase: f64, omega: f64, ws: &mut Workspace) {
+    let p = &body.params;
+    let wave = BodyWave {
+        c1: p.c1,
+        c2: p.c2,
+        amplitude: inputs.amplitude_scale,
+        wavenumber: 2.0 * std::f64::consts::PI / inputs.wavelength,
+    };
+    fit_joints(&wave, &body.lengths, phase, &mut ws.wave_refs);
+    for (i, r) in ws.wave_refs.iter().enumerate() {
+        let offset = if i == 0 {
+            STEERING_SIGN * inputs.tail_offset
+        } else {
+            0.0
+        };
+        ws.theta_ref[i] = -r.angle + offset;
+        ws.dtheta[i] = -r.d_angle * omega;
+        ws.ddtheta_ref[i] = -r.dd_angle * omega * omega;
+    }
+}
+
+/// The ODE right-hand side: the fish's dynamics with its inputs over a step.
+struct Dynamics<'a> {
+    body: &'a Body,
+    ws: &'a mut Workspace,
+    inputs: Inputs,
+    rates: Inputs,
+    t0: f64,
+    /// Where to record forces and servo states (output evaluations only).
+    record: Option<&'a mut Outputs>,
+}
+
+impl Dynamics<'_> {
+    /// Builds M and rhs at (t, y); leaves theta, dtheta (actual), references
+    /// and servo states in the workspace. Returns the inputs used.
+    fn assemble(&mut self, t: f64, y: &[f64]) -> Result<Inputs, ModelError> {
+        let body = self.body;
+        let p = &body.params;
+        let n = body.tail.len();
+        let layout = Layout { n };
+        let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
+        let ws = &mut *self.ws;
+
+        let eta = Vector6::from_column_slice(&y[Layout::ETA..Layout::ETA + 6]);
+        let nu = if p.clamped {
+            Vector6::zeros()
+        } else {
+            Vector6::from_column_slice(&y[Layout::NU..Layout::NU + 6])
+        };
+        let flow = if p.clamped {
+            Vector3::new(p.flow_speed, 0.0, 0.0)
+        } else {
+            Vector3::zeros()
+        };
+        let mut nu_r = nu;
+        nu_r[0] += flow[0];
+
+        // Joint references; with ideal servos the joints are on them.
+        let phase = y[layout.phase()];
+        let omega_wave = 2.0 * std::f64::consts::PI * inputs.tbf;
+        joint_references(body, &inputs, phase, omega_wave, ws);
+        for i in 0..n {
+            if p.ideal_servo {
+                ws.theta[i] = ws.theta_ref[i];
+                // ws.dtheta already holds the reference rates.
+            } else {
+                ws.theta[i] = y[Layout::THETA + i];
+                ws.dtheta[i] = y[layout.dtheta() + i];
+            }
+        }
+
+        // Link kinematics, from the head to the TE.
+        let z = Vector3::z();
+        let mut beta = 0.0;
+        let mut omega_rel = 0.0;
+        let mut joint = Vector3::new(-body.head.a, 0.0, 0.0);
+        let mut joint_dot = Vector3::zeros();
+        let mut joint_ddot = Vector3::zeros();
+        for i in 0..n {
+            beta += ws.theta[i];
+            omega_rel += ws.dtheta[i];
+            let (s, c) = beta.sin_cos();
+            let e = Vector3::new(-c, -s, 0.0);
+            let nrm = Vector3::new(s, -c, 0.0);
+            ws.links[i] = LinkKinematics {
+                p: joint,
+                p_dot: joint_dot,
+                p_ddot_bias: joint_ddot,
+                e,
+                n: nrm,
+                omega_rel,
+            };
+            let l = body.tail.links[i].length;
+            // p_{i+1} = p_i + L e_i; relative velocity and bias acceleration.
+            joint += e * l;
+            joint_dot += nrm * (omega_rel * l);
+            joint_ddot -= e * (omega_rel * omega_rel * l);
+        }
+        let _ = z;
+
+        // Head: Fossen's rigid body with added mass, drag and restoring forces.
+        let m_head = body.head.mass + inputs.ballast;
+        let m_rb = head::rigid_body_mass(m_head, &body.head.r_g, &body.head.inertia);
+        let m_a = body.head.added_mass;
+        let c_rb = head::m2c(&m_rb, &nu) * nu;
+        let c_a = head::m2c(&m_a, &nu_r) * nu_r;
+        let tau_d = drag::head_drag(&body.head.drag, &nu_r);
+        let weight = m_head * p.gravity;
+        let buoyancy = p.water_density * p.gravity * body.head.volume;
+        let g = gvect(
+            weight,
+            buoyancy,
+            eta[4],
+            eta[3],
+            &body.head.r_g,
+            &body.head.r_b,
+        );
+
+        ws.mass.fill(0.0);
+        ws.rhs.fill(0.0);
+        let m_head_total = m_rb + m_a;
+        for r in 0..6 {
+            for c in 0..6 {
+                ws.mass[(r, c)] = m_head_total[(r, c)];
+            }
+            ws.rhs[r] = -c_rb[r] - c_a[r] + tau_d[r] - g[r];
+        }
+
+        let v0 = nu.fixed_rows::<3>(0).into_owned();
+        let w0 = nu.fixed_rows::<3>(3).into_owned();
+        let mut reactive = Vector6::zeros();
+        let mut drag_x = -tau_d[0];
+        let mut drag_power = -tau_d.dot(&nu_r);
+        let mut shed_power = 0.0;
+        let mut tip = Vector3::zeros();
+        let mut tip_velocity = Vector3::zeros();
+
+        for i in 0..n {
+            let k = ws.links[i];
+            let link = body.tail.links[i];
+            let am = body.tail.added_mass[i];
+            let omega_i = w0 + z * k.omega_rel;
+            // Spatial velocity of the joint and bias accelerations.
+            let v_p = v0 + w0.cross(&k.p) + k.p_dot;
+            let v_rel = v_p + flow;
+            let a_bias = w0.cross(&v_p) + w0.cross(&k.p_dot) + k.p_ddot_bias;
+            let alpha_bias = w0.cross(&(z * k.omega_rel));
+
+            // Jacobian J_i: [v_p; omega_i] = J_i u.
+            ws.jac.fill(0.0);
+            for d in 0..3 {
+                ws.jac[(d, d)] = 1.0;
+                ws.jac[(3 + d, 3 + d)] = 1.0;
+            }
+            let sp = kinematics::smtrx(&k.p);
+            for r in 0..3 {
+                for c in 0..3 {
+                    ws.jac[(r, 3 + c)] = -sp[(r, c)];
+                }
+            }
+            for j in 0..=i {
+                if j < i {
+                    let d = k.p - ws.links[j].p;
+                    ws.jac[(0, NH + j)] = -d.y;
+                    ws.jac[(1, NH + j)] = d.x;
+                }
+                ws.jac[(5, NH + j)] = 1.0;
+            }
+
+            // Rigid link: uniform rod, centre c = (L/2) e from the joint.
+            let cvec = k.e * (0.5 * link.length);
+            let i_rod = (Matrix3::identity() - k.e * k.e.transpose())
+                * (link.mass * link.length * link.length / 12.0);
+            let lambda_rigid = head::rigid_body_mass(link.mass, &cvec, &i_rod);
+            let sc = kinematics::smtrx(&cvec);
+            let i_p = i_rod - sc * sc * link.mass;
+            let f_rigid = (a_bias + alpha_bias.cross(&cvec) + omega_i.cross(&omega_i.cross(&cvec)))
+                * link.mass;
+            let t_rigid = i_p * alpha_bias
+                + cvec.cross(&a_bias) * link.mass
+                + omega_i.cross(&(i_p * omega_i));
+
+            // Water carried by the link (Kirchhoff per link, relative velocity).
+            let nn = k.n;
+            let w_n = nn.dot(&v_rel);
+            let omega_z = omega_i.z;
+            let momentum = nn * (am.mu0 * w_n + am.mu1 * omega_z);
+            let n_dot = omega_i.cross(&nn);
+            let dw_bias = nn.dot(&a_bias) + n_dot.dot(&v_rel);
+            let domega_bias = z.dot(&alpha_bias);
+            let f_added = nn * (am.mu0 * dw_bias + am.mu1 * domega_bias)
+                + n_dot * (am.mu0 * w_n + am.mu1 * omega_z);
+            let t_added = z * (am.mu1 * dw_bias + am.mu2 * domega_bias)
+                + w0.cross(&z) * (am.mu1 * w_n + am.mu2 * omega_z)
+                + v_rel.cross(&momentum);
+            let mut lambda = lambda_rigid;
+            let nz = nn * z.transpose();
+            let blocks = [
+                (nn * nn.transpose()) * am.mu0,
+                nz * am.mu1,
+                nz.transpose() * am.mu1,
+                (z * z.transpose()) * am.mu2,
+            ];
+            for r in 0..3 {
+                for c in 0..3 {
+                    lambda[(r, c)] += blocks[0][(r, c)];
+                    lambda[(r, 3 + c)] += blocks[1][(r, c)];
+                    lambda[(3 + r, c)] += blocks[2][(r, c)];
+                    lambda[(3 + r, 3 + c)] += blocks[3][(r, c)];
+                }
+            }
+
+            // Cross-flow drag along the link (normal velocity w0 + s Omega_z).
+            let (d0, slope) = body.tail.depth[i];
+            let mut f_drag = 0.0;
+            let mut m_drag = 0.0;
+            for (node, weight) in GAUSS6 {
+                let s = 0.5 * link.length * (1.0 + node);
+                let ds = 0.5 * link.length * weight;
+                let w_s = w_n + s * omega_z;
+                let f = drag::cross_flow_per_length(
+                    p.water_density,
+                    p.tail_drag_coefficient,
+                    d0 + slope * s,
+                    w_s,
+                ) * ds;
+                f_drag += f;
+                m_drag += f * s;
+                drag_power -= f * w_s;
+            }
+            let mut wrench_f = nn * f_drag;
+            let mut wrench_m = z * m_drag;
+            drag_x -= wrench_f.x;
+
+            // Trailing edge: Lighthill's shed-momentum term on the last link.
+            if i + 1 == n {
+                let r_te = k.e * link.length;
+                let v_te = v_rel + omega_i.cross(&r_te);
+                let tau = -k.e;
+                let f_te = trailing_edge_force(body.tail.te_virtual_mass, &v_te, &tau, &nn);
+                wrench_f += f_te;
+                wrench_m += r_te.cross(&f_te);
+                shed_power -= f_te.dot(&v_te);
+                tip = k.p + r_te;
+                tip_velocity = v_te;
+                let m_te = (k.p + r_te).cross(&f_te);
+                reactive += Vector6::new(f_te.x, f_te.y, f_te.z, m_te.x, m_te.y, m_te.z);
+            }
+
+            // Accumulate M += J^T Lambda J and rhs += J^T (W - B).
+            ws.lambda_jac.gemm(1.0, &lambda, &ws.jac, 0.0);
+            ws.mass.gemm_tr(1.0, &ws.jac, &ws.lambda_jac, 1.0);
+            let wrench = Vector6::new(
+                wrench_f.x - f_rigid.x - f_added.x,
+                wrench_f.y - f_rigid.y - f_added.y,
+                wrench_f.z - f_rigid.z - f_added.z,
+                wrench_m.x - t_rigid.x - t_added.x,
+                wrench_m.y - t_rigid.y - t_added.y,
+                wrench_m.z - t_rigid.z - t_added.z,
+            );
+            for c in 0..(NH + n) {
+                let mut acc = 0.0;
+                for r in 0..6 {
+                    acc += ws.jac[(r, c)] * wrench[r];
+                }
+                ws.rhs[c] += acc;
+            }
+        }
+
+        // Servos drive the joints; the reflected rotor inertia adds to M.
+        for i in 0..n {
+            ws.mass[(NH + i, NH + i)] += p.servo.rotor_inertia;
+            if !p.ideal_servo {
+                ws.servo[i] = servo(
+                    &p.servo,
+                    inputs.servo_voltage,
+                    ws.theta_ref[i],
+                    ws.theta[i],
+                    ws.dtheta[i],
+                );
+                ws.rhs[NH + i] += ws.servo[i].torque;
+            }
+        }
+
+        if let Some(rec) = self.record.as_deref_mut() {
+            rec.reactive = reactive;
+            rec.drag = drag_x;
+            rec.drag_power = drag_power;
+            rec.shed_power = shed_power;
+            rec.tail_tip = tip;
+            rec.tail_tip_velocity = tip_velocity;
+            rec.last_link_direction = ws.links[n - 1].e;
+        }
+        Ok(inputs)
+    }
+}
+
+/// Gauss-Legendre nodes and weights on [-1, 1], 6 points, for the drag
+/// strips (|w| w is not polynomial along the link).
+const GAUSS6: [(f64, f64); 6] = [
+    (-0.932_469_514_203_152_1, 0.171_324_492_379_170_3),
+    (-0.661_209_386_466_264_5, 0.360_761_573_048_138_6),
+    (-0.238_619_186_083_196_9, 0.467_913_934_572_691_0),
+    (0.238_619_186_083_196_9, 0.467_913_934_572_691_0),
+    (0.661_209_386_466_264_5, 0.360_761_573_048_138_6),
+    (0.932_469_514_203_152_1, 0.171_324_492_379_170_3),
+];
+
+impl OdeSystem for Dynamics<'_> {
+    type Error = ModelError;
+
+    fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), ModelError> {
+        let inputs = self.assemble(t, y)?;
+        let body = self.body;
+        let p = &body.params;
+        let n = body.tail.len();
+        let layout = Layout { n };
+        let dof = NH + n;
+        let ws = &mut *self.ws;
+
+        // Prescribed accelerations: the clamped head, the ideal joints.
+        let head_prescribed = p.clamped;
+        let joints_prescribed = p.ideal_servo;
+        let is_prescribed = |c: usize| {
+            if c < NH {
+                head_prescribed
+            } else {
+                joints_prescribed
+            }
+        };
+        let prescribed_acc =
+            |c: usize, ws: &Workspace| if c < NH { 0.0 } else { ws.ddtheta_ref[c - NH] };
+        if head_prescribed || joints_prescribed {
+            ws.prescribed_mass.copy_from(&ws.mass);
+            ws.prescribed_rhs.copy_from(&ws.rhs);
+            for c in 0..dof {
+                if !is_prescribed(c) {
+                    continue;
+                }
+                let acc = prescribed_acc(c, ws);
+                for r in 0..dof {
+                    if !is_prescribed(r) {
+                        let m = ws.mass[(r, c)];
+                        ws.rhs[r] -= m * acc;
+                    }
+                }
+            }
+            for c in 0..dof {
+                if !is_prescribed(c) {
+                    continue;
+                }
+                for r in 0..dof {
+                    ws.mass[(r, c)] = 0.0;
+                    ws.mass[(c, r)] = 0.0;
+                }
+                ws.mass[(c, c)] = 1.0;
+                ws.rhs[c] = prescribed_acc(c, ws);
+            }
+        }
+
+        // Solve M u_dot = rhs by Cholesky, reusing the matrix's storage.
+        let mass = std::mem::replace(&mut ws.mass, DMatrix::zeros(0, 0));
+        let chol = match mass.cholesky() {
+            Some(chol) => chol,
+            None => {
+                ws.mass = DMatrix::zeros(dof, dof);
+                return Err(ModelError::SingularMassMatrix { time: t });
+            }
+        };
+        ws.udot.copy_from(&ws.rhs);
+        chol.solve_mut(&mut ws.udot);
+        ws.mass = chol.unpack_dirty();
+
+        // eta_dot = J(eta) nu.
+        let eta = Vector6::from_column_slice(&y[0..6]);
+        if p.clamped {
+            dy[0..12].fill(0.0);
+        } else {
+            let nu = Vector6::from_column_slice(&y[6..12]);
+            let eta_dot =
+                kinematics::eta_dot(&eta, &nu).ok_or(ModelError::PitchSingularity { time: t })?;
+            dy[0..6].copy_from_slice(eta_dot.as_slice());
+            dy[6..12].copy_from_slice(&ws.udot.as_slice()[0..6]);
+        }
+        for i in 0..n {
+            dy[Layout::THETA + i] = ws.dtheta[i];
+            dy[layout.dtheta() + i] = ws.udot[NH + i];
+        }
+        dy[layout.phase()] = 2.0 * std::f64::consts::PI * inputs.tbf;
+        if dy.iter().any(|v| !v.is_finite()) {
+            return Err(ModelError::NonFinite { time: t });
+        }
+
+        if let Some(rec) = self.record.as_deref_mut() {
+            record_outputs(body, ws, &inputs, t, y, rec);
+        }
+        Ok(())
+    }
+}
+
+/// Fills the outputs that need the solved accelerations: the reactive force
+/// of the water carried by the links, the torques of ideal servos, powers.
+fn record_outputs(
+    body: &Body,
+    ws: &Workspace,
+    inputs: &Inputs,
+    t: f64,
+    y: &[f64],
+    rec: &mut Outputs,
+) {
+    let p = &body.params;
+    let n = body.tail.len();
+    let z = Vector3::z();
+    let eta = Vector6::from_column_slice(&y[0..6]);
+    let nu = if p.clamped {
+        Vector6::zeros()
+    } else {
+        Vector6::from_column_slice(&y[6..12])
+    };
+    let flow = if p.clamped {
+        Vector3::new(p.flow_speed, 0.0, 0.0)
+    } else {
+        Vector3::zeros()
+    };
+    let v0 = nu.fixed_rows::<3>(0).into_owned();
+    let w0 = nu.fixed_rows::<3>(3).into_owned();
+    let a0 = Vector3::new(ws.udot[0], ws.udot[1], ws.udot[2]);
+    let alpha0 = Vector3::new(ws.udot[3], ws.udot[4], ws.udot[5]);
+
+    // Reactive force of the water carried by each link: -dP/dt and -dH/dt.
+    let mut omega_dot_rel = 0.0;
+    for i in 0..n {
+        let k = ws.links[i];
+        let am = body.tail.added_mass[i];
+        omega_dot_rel += ws.udot[NH + i];
+        let omega_i = w0 + z * k.omega_rel;
+        let v_p = v0 + w0.cross(&k.p) + k.p_dot;
+        let v_rel = v_p + flow;
+        // Acceleration of p_i: J_i u_dot + bias.
+        let mut a_p = a0 + alpha0.cross(&k.p) + w0.cross(&v_p) + w0.cross(&k.p_dot) + k.p_ddot_bias;
+        for j in 0..i {
+            let d = k.p - ws.links[j].p;
+            a_p += z.cross(&d) * ws.udot[NH + j];
+        }
+        let alpha_i = alpha0 + z * omega_dot_rel + w0.cross(&(z * k.omega_rel));
+        let nn = k.n;
+        let w_n = nn.dot(&v_rel);
+        let omega_z = omega_i.z;
+        let n_dot = omega_i.cross(&nn);
+        let dw = nn.dot(&a_p) + n_dot.dot(&v_rel);
+        let domega = z.dot(&alpha_i);
+        let momentum = nn * (am.mu0 * w_n + am.mu1 * omega_z);
+        let dp = nn * (am.mu0 * dw + am.mu1 * domega) + n_dot * (am.mu0 * w_n + am.mu1 * omega_z);
+        let dh = z * (am.mu1 * dw + am.mu2 * domega)
+            + w0.cross(&z) * (am.mu1 * w_n + am.mu2 * omega_z)
+            + v_rel.cross(&momentum);
+        let f = -dp;
+        let m_co = k.p.cross(&f) - dh;
+        rec.reactive += Vector6::new(f.x, f.y, f.z, m_co.x, m_co.y, m_co.z);
+    }
+
+    // Joints: torques (the ones needed, with ideal servos) and powers.
+    let mut shaft = 0.0;
+    let mut electrical = 0.0;
+    for i in 0..n {
+        let servo = if p.ideal_servo {
+            // tau = M_row u_dot - rhs_row of the joint, before elimination.
+            let row = NH + i;
+            let mut tau = -ws.prescribed_rhs[row];
+            for c in 0..(NH + n) {
+                tau += ws.prescribed_mass[(row, c)] * ws.udot[c];
+            }
+            ServoState {
+                torque: tau,
+                shaft_power: tau * ws.dtheta[i],
+                ..ServoState::default()
+            }
+        } else {
+            ws.servo[i]
+        };
+        shaft += servo.shaft_power;
+        electrical += servo.electrical_power;
+        rec.joints[i] = JointOutput {
+            theta: ws.theta[i],
+            dtheta: ws.dtheta[i],
+            theta_ref: ws.theta_ref[i],
+            servo,
+        };
+    }
+    rec.shaft_power = shaft;
+    rec.electrical_power = electrical;
+    rec.eta = eta;
+    rec.nu = nu;
+    let horizontal = if p.clamped {
+        0.0
+    } else {
+        let r = kinematics::rzyx(eta[3], eta[4], eta[5]) * v0;
+        (r.x * r.x + r.y * r.y).sqrt()
+    };
+    rec.speed = horizontal;
+    rec.time = t;
+    let _ = inputs;
+}

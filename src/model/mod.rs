@@ -13,4 +13,5 @@ pub mod params;
 pub mod servo;
 pub mod tail;
 pub mod wave;
+pub use fish::{Fish, Inputs, JointOutput, ModelError, Outputs};
 pub use params::Params;

@@ -1,1 +1,124 @@
-//! (being written)
+//! The tail: a chain of n rigid links joined to the head and to each other by
+//! revolute joints about the head's body z axis.
+//!
+//! Geometry, in the head's body frame (x forward, y starboard, z down, origin
+//! at the head's centre of buoyancy): joint 0 is at the rear of the head,
+//! p_0 = (-a, 0, 0). Link i has absolute angle beta_i = theta_0 + ... + theta_i
+//! about +z, unit direction e_i = (-cos beta_i, -sin beta_i, 0) (pointing
+//! tailward) and unit normal n_i = z x e_i = (sin beta_i, -cos beta_i, 0);
+//! p_{i+1} = p_i + L_i e_i, and the trailing edge (TE) is p_n.
+//!
+//! Each link is a uniform slender rod (mass m_i, centre at L_i/2, inertia
+//! m_i L_i^2 / 12 about its normal axes), neutrally buoyant with its centre
+//! of buoyancy at its centre of mass, so it adds no hydrostatic load.
+//!
+//! The depth of the tail (vertical extent of its sections) is the peduncle
+//! depth over every link but the last; over the last link (the caudal fin)
+//! it grows linearly to the fin span at the TE.
+
+use super::lighthill::LinkAddedMass;
+use super::params::Params;
+
+/// One rigid link of the tail.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Link {
+    /// Length L_i [m].
+    pub length: f64,
+    /// Mass m_i [kg].
+    pub mass: f64,
+}
+
+impl Link {
+    /// The links of the paper's two-link tail, from the parameters.
+    pub fn two_link_tail(p: &Params) -> [Link; 2] {
+        [
+            Link {
+                length: p.link1_length,
+                mass: p.link1_mass,
+            },
+            Link {
+                length: p.link2_length,
+                mass: p.link2_mass,
+            },
+        ]
+    }
+
+    /// `n` equal links sharing the total length and mass of the parameters'
+    /// two-link tail: the same fish with a finer tail (for n-link studies).
+    pub fn uniform_tail(p: &Params, n: usize) -> Vec<Link> {
+        let n = n.max(1);
+        let length = (p.link1_length + p.link2_length) / n as f64;
+        let mass = (p.link1_mass + p.link2_mass) / n as f64;
+        vec![Link { length, mass }; n]
+    }
+}
+
+/// The tail's fixed geometry and the quantities precomputed from it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tail {
+    /// The links, from the head to the TE.
+    pub links: Vec<Link>,
+    /// Added-mass moments of each link about its proximal joint.
+    pub added_mass: Vec<LinkAddedMass>,
+    /// Depth of each link at its proximal joint and its gradient along the
+    /// link [m], [1]: depth(s) = depth0 + slope s.
+    pub depth: Vec<(f64, f64)>,
+    /// Virtual mass per unit length at the TE, m = (pi/4) rho s^2 beta [kg/m].
+    pub te_virtual_mass: f64,
+}
+
+impl Tail {
+    /// Builds the tail from its links and the depth and added-mass parameters.
+    pub fn new(p: &Params, links: &[Link]) -> Tail {
+        let n = links.len();
+        let mut depth = Vec::with_capacity(n);
+        let mut added_mass = Vec::with_capacity(n);
+        for (i, link) in links.iter().enumerate() {
+            let (d0, slope) = if i + 1 == n {
+                (
+                    p.peduncle_depth,
+                    (p.fin_span - p.peduncle_depth) / link.length,
+                )
+            } else {
+                (p.peduncle_depth, 0.0)
+            };
+            depth.push((d0, slope));
+            added_mass.push(LinkAddedMass::of_link(
+                p.water_density,
+                p.added_mass_coefficient,
+                link.length,
+                |s| d0 + slope * s,
+            ));
+        }
+        Tail {
+            links: links.to_vec(),
+            added_mass,
+            depth,
+            te_virtual_mass: super::lighthill::virtual_mass_per_length(
+                p.water_density,
+                p.added_mass_coefficient,
+                p.fin_span,
+            ),
+        }
+    }
+
+    /// Number of links n.
+    pub fn len(&self) -> usize {
+        self.links.len()
+    }
+
+    /// Whether the tail has no links.
+    pub fn is_empty(&self) -> bool {
+        self.links.is_empty()
+    }
+
+    /// Total length of the tail [m].
+    pub fn length(&self) -> f64 {
+        self.links.iter().map(|l| l.length).sum()
+    }
+
+    /// Total mass of the tail [kg].
+    pub fn mass(&self) -> f64 {
+        self.links.iter().map(|l| l.mass).sum()
+    }
+}
