@@ -1025,3 +1025,74 @@ impl<S: Slave> Instance<S> {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::testing::{LAG_INFO, Lag, LagVar, Recorder, lag_exact};
+
+    fn lag(rec: &Recorder) -> Instance<Lag> {
+        Instance::new("safe", rec.sink(), false)
+    }
+
+    #[test]
+    fn the_safe_api_runs_a_model_without_pointers() {
+        let rec = Recorder::new();
+        let mut i = lag(&rec);
+        assert_eq!(i.set_real(&[LagVar::U.vr()], &[1.0]), Status::Ok);
+        assert_eq!(i.setup_experiment(None, 0.0, None), Status::Ok);
+        assert_eq!(i.enter_initialization_mode(), Status::Ok);
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        assert_eq!(i.do_step(0.0, 0.1, false), Status::Ok);
+        let mut y = [0.0];
+        assert_eq!(i.get_real(&[LagVar::Y.vr()], &mut y), Status::Ok);
+        // One exact step of the lag from 0 with T = 0.5 (the start value).
+        assert_eq!(y[0], lag_exact(0.0, 1.0, 0.0, 0.5, 0.1));
+        assert_eq!(i.state(), State::StepComplete);
+        assert!(rec.messages().is_empty());
+    }
+
+    #[test]
+    fn mismatched_lengths_are_an_error() {
+        let rec = Recorder::new();
+        let mut i = lag(&rec);
+        assert_eq!(i.set_real(&[0, 1], &[1.0]), Status::Error);
+        assert!(rec.contains("2 value references but 1 values"));
+        assert_eq!(i.state(), State::Error);
+    }
+
+    #[test]
+    fn a_snapshot_survives_its_bytes() {
+        let rec = Recorder::new();
+        let mut i = lag(&rec);
+        assert_eq!(i.setup_experiment(Some(1e-6), 0.0, Some(5.0)), Status::Ok);
+        assert_eq!(i.enter_initialization_mode(), Status::Ok);
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        assert_eq!(i.do_step(0.0, 0.5, false), Status::Ok);
+        let s = i.get_fmu_state().unwrap();
+        let hash = guid_hash(&guid(&LAG_INFO));
+        let back = Snapshot::<Lag>::from_bytes(&s.to_bytes(hash), hash).unwrap();
+        assert_eq!(back.values(), s.values());
+        assert_eq!(back.state(), State::StepComplete);
+        assert_eq!(back.time().to_bits(), s.time().to_bits());
+        assert_eq!(i.experiment(), (Some(1e-6), 0.0, Some(5.0)));
+        // Another GUID hash is refused.
+        assert!(Snapshot::<Lag>::from_bytes(&s.to_bytes(hash), hash ^ 1).is_err());
+    }
+
+    #[test]
+    fn fatal_leaves_only_freeing() {
+        let rec = Recorder::new();
+        let mut i = lag(&rec);
+        i.fatal(Call::DoStep, "test");
+        assert_eq!(i.state(), State::Fatal);
+        assert_eq!(rec.messages()[0].status, Status::Fatal);
+        assert_eq!(i.reset(), Status::Error);
+        assert_eq!(
+            i.state(),
+            State::Fatal,
+            "an illegal call does not leave Fatal"
+        );
+        assert_eq!(i.free_instance(), Status::Ok);
+    }
+}
