@@ -59,8 +59,12 @@ pub struct Params {
     /// Depth (vertical extent) of the tail at the peduncle [m]. Default 0.05.
     pub peduncle_depth: f64,
     /// Span (depth) s of the caudal fin at the trailing edge [m]. Default
-    /// 0.10: the paper gives none; about 0.14 of the body length, typical of
-    /// carangiform fins.
+    /// 0.05: the paper gives none. Calibrated (docs/MODEL.md): with the
+    /// paper's wave and servos this brings the 6 V speed peak to 21.5 cm/s
+    /// at 1.4 Hz, against the paper's 17.3 cm/s near 1.1 Hz. A fin of 0.10 m
+    /// (0.14 L, typical of fish) swims about 1.7 times faster than the paper
+    /// reports: the real robot has losses this model lacks (skin friction,
+    /// fin flexibility, leaks), and the fin span stands in for them.
     pub fin_span: f64,
     /// Lighthill's added-mass coefficient beta of the tail sections [1],
     /// m = (pi/4) rho s^2 beta. Default 1.0 (Lighthill 1970).
@@ -106,7 +110,7 @@ impl Params {
         link1_mass: 0.15,
         link2_mass: 0.10,
         peduncle_depth: 0.05,
-        fin_span: 0.10,
+        fin_span: 0.05,
         added_mass_coefficient: 1.0,
         c1: 0.002,
         c2: 0.835,

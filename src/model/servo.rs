@@ -44,8 +44,9 @@ pub struct ServoParams {
     /// manufacturer does not publish the gain; this is a chosen value.
     pub kp: f64,
     /// Derivative gain on the measured joint rate, Kd \[V s/rad\].
-    /// Default 0.5 V s/rad (chosen: damps the loop without dominating the
-    /// back-EMF K_e = 0.966 V s/rad).
+    /// Default 1.0 V s/rad (chosen, and calibrated with the rotor inertia
+    /// against the paper's speed curve: docs/MODEL.md; with the back-EMF
+    /// K_e = 0.966 V s/rad it damps the position loop's resonance).
     pub kd: f64,
     /// Armature resistance R \[Ohm\]. Default 2.86 Ohm = V / I_stall
     /// = 6.0 V / 2.1 A (data sheet).
@@ -70,8 +71,10 @@ pub struct ServoParams {
     /// selects the discontinuous sign function (0 at rest).
     pub friction_smoothing_rate: f64,
     /// Rotor inertia reflected to the output shaft, J_m N^2 \[kg m2\].
-    /// Default 0.01 kg m2, the middle of the 0.005 to 0.02 kg m2 estimated
-    /// for a motor and gearbox of this size (not published by Hitec).
+    /// Default 0.02 kg m2, the top of the 0.005 to 0.02 kg m2 estimated for
+    /// a motor and gearbox of this size (not published by Hitec), chosen in
+    /// the calibration against the paper's speed curve (docs/MODEL.md): it
+    /// sets how fast the servo can reverse, hence where the speed peaks.
     pub rotor_inertia: f64,
 }
 
@@ -88,13 +91,13 @@ impl ServoParams {
     /// The Hitec HS-5646WP at 6.0 V (see the field docs for each source).
     pub const HS_5646WP: ServoParams = ServoParams {
         kp: 40.0,
-        kd: 0.5,
+        kd: 1.0,
         resistance: 2.86,
         torque_constant: hs5646wp::TORQUE_CONSTANT,
         back_emf_constant: 0.966,
         friction_torque: hs5646wp::TORQUE_CONSTANT * hs5646wp::NO_LOAD_CURRENT,
         friction_smoothing_rate: 0.05,
-        rotor_inertia: 0.01,
+        rotor_inertia: 0.02,
     };
 }
 
