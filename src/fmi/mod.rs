@@ -6,9 +6,11 @@
 //! the panic boundary, FMU states and their serialization, and the XML.
 
 pub mod ffi;
+pub mod guid;
 pub mod instance;
 pub mod logging;
 pub mod machine;
+pub mod model_description;
 pub mod slave;
 pub mod snapshot;
 #[doc(hidden)]
