@@ -346,3 +346,73 @@ fn fmpy_simulate_reproduces_the_reference_bit_for_bit() {
         }
     }
 }
+
+/// The text of every `<pre class="python">` block of the packaged
+/// documentation, with the HTML entities the renderer writes undone.
+fn python_examples(html: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest = html;
+    while let Some(start) = rest.find("<pre class=\"python\">") {
+        let body = &rest[start + "<pre class=\"python\">".len()..];
+        let end = body.find("</pre>").expect("closed <pre>");
+        out.push(
+            body[..end]
+                .replace("&lt;", "<")
+                .replace("&gt;", ">")
+                .replace("&quot;", "\"")
+                .replace("&amp;", "&"),
+        );
+        rest = &body[end..];
+    }
+    out
+}
+
+#[test]
+fn documented_python_example_runs() {
+    // The FMU2Slave example of documentation/index.html, run as printed
+    // from the folder that holds fish.fmu: documentation that does not run
+    // is a defect.
+    let python = tool("python3")
+        .or_else(|_| tool("python"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let fmu = fmu();
+    let file = std::fs::File::open(fmu).expect("open fish.fmu");
+    let mut zip = zip::ZipArchive::new(file).expect("zip");
+    let mut html = String::new();
+    zip.by_name("documentation/index.html")
+        .expect("documentation")
+        .read_to_string(&mut html)
+        .expect("read");
+    let examples = python_examples(&html);
+    assert_eq!(examples.len(), 1, "one Python example in the documentation");
+    let out = Command::new(python)
+        .current_dir(fmu.parent().expect("target/fmu"))
+        .arg("-c")
+        .arg(&examples[0])
+        .output()
+        .expect("run python");
+    let all = text(&out);
+    assert!(
+        out.status.success(),
+        "the documented example failed ({}):\n{all}",
+        out.status
+    );
+    // It prints the final position and speed; they must be finite numbers.
+    let line = all
+        .lines()
+        .find(|l| l.starts_with("after "))
+        .expect("result line");
+    let numbers: Vec<f64> = line
+        .split('=')
+        .skip(1)
+        .map(|s| {
+            s.split_whitespace()
+                .next()
+                .expect("value")
+                .parse()
+                .expect("number")
+        })
+        .collect();
+    assert_eq!(numbers.len(), 3, "{line}");
+    assert!(numbers.iter().all(|x| x.is_finite()), "{line}");
+}

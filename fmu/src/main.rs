@@ -15,10 +15,6 @@
 //!
 //! Any failure stops the run with a message naming its cause; nothing is
 //! faked and no half-written archive is left behind.
-//!
-//! Option: `--skip-reference` (development only) packages without the
-//! reference result, saying so, for checking an archive before the model
-//! can run the default experiment.
 
 mod archive;
 mod docs;
@@ -59,7 +55,7 @@ pub struct Contents {
     pub xml: String,
     pub index_html: String,
     pub extra_docs: Vec<(String, Vec<u8>)>,
-    pub reference: Option<Reference>,
+    pub reference: Reference,
 }
 
 /// The archive's entries, in the order they are written: the XML first,
@@ -78,10 +74,9 @@ pub fn fmu_entries(info: &ModelInfo, contents: &Contents, shared_library: Vec<u8
     for (name, data) in &contents.extra_docs {
         entries.push(Entry::file(format!("documentation/{name}"), data.clone()));
     }
-    if let Some(r) = &contents.reference {
-        entries.push(Entry::file(format!("extra/{id}_ref.csv"), r.csv.as_bytes()));
-        entries.push(Entry::file(format!("extra/{id}_ref.opt"), r.opt.as_bytes()));
-    }
+    let r = &contents.reference;
+    entries.push(Entry::file(format!("extra/{id}_ref.csv"), r.csv.as_bytes()));
+    entries.push(Entry::file(format!("extra/{id}_ref.opt"), r.opt.as_bytes()));
     entries
 }
 
@@ -151,16 +146,10 @@ fn build_cdylib(
 }
 
 fn run() -> Result<(), String> {
-    let mut skip_reference = false;
-    for arg in std::env::args().skip(1) {
-        match arg.as_str() {
-            "--skip-reference" => skip_reference = true,
-            "-h" | "--help" => {
-                println!("usage: cargo run --release -p fmu [-- --skip-reference]");
-                return Ok(());
-            }
-            other => return Err(format!("unknown argument {other:?} (try --help)")),
-        }
+    if let Some(arg) = std::env::args().nth(1) {
+        return Err(format!(
+            "unexpected argument {arg:?}: usage: cargo run --release -p fmu"
+        ));
     }
     if !(cfg!(target_os = "linux") && cfg!(target_pointer_width = "64")) {
         return Err("only the linux64 platform is packaged".into());
@@ -217,21 +206,14 @@ fn run() -> Result<(), String> {
     }
 
     // 2. The reference result.
-    let reference = if skip_reference {
-        eprintln!("warning: --skip-reference: the archive has no reference result (extra/)");
-        None
-    } else {
-        eprintln!(
-            "simulating the default experiment ({} to {} s, step {} s) for the reference result",
-            info.default_experiment.start_time,
-            info.default_experiment.stop_time,
-            info.default_experiment.step_size
-        );
-        Some(
-            reference::reference_run::<FishSlave>(REFERENCE_VARIABLES)
-                .map_err(|e| format!("no reference result, so no FMU: {e}"))?,
-        )
-    };
+    eprintln!(
+        "simulating the default experiment ({} to {} s, step {} s) for the reference result",
+        info.default_experiment.start_time,
+        info.default_experiment.stop_time,
+        info.default_experiment.step_size
+    );
+    let reference = reference::reference_run::<FishSlave>(REFERENCE_VARIABLES)
+        .map_err(|e| format!("no reference result, so no FMU: {e}"))?;
 
     // 3. The release library.
     let so_path = build_cdylib(&cargo, &root, &package.name, &lib_target.name)?;
@@ -253,11 +235,8 @@ fn run() -> Result<(), String> {
         .map_err(|e| format!("creating {}: {e}", out_dir.display()))?;
     let fmu_path = out_dir.join(format!("{id}.fmu"));
     write_zip(&fmu_path, &fmu_entries(info, &contents, so))?;
-    for (suffix, text) in contents
-        .reference
-        .iter()
-        .flat_map(|r| [("_ref.csv", &r.csv), ("_ref.opt", &r.opt)])
-    {
+    let r = &contents.reference;
+    for (suffix, text) in [("_ref.csv", &r.csv), ("_ref.opt", &r.opt)] {
         let path = out_dir.join(format!("{id}{suffix}"));
         std::fs::write(&path, text).map_err(|e| format!("writing {}: {e}", path.display()))?;
     }
@@ -286,10 +265,10 @@ mod tests {
             index_html: docs::render(&MODEL_INFO, DOC_TEMPLATE, REFERENCE_VARIABLES)
                 .expect("renders"),
             extra_docs: vec![],
-            reference: Some(Reference {
+            reference: Reference {
                 csv: "\"time\",\"x\"\n0,0\n".into(),
                 opt: "StartTime,0\n".into(),
-            }),
+            },
         }
     }
 
