@@ -2,7 +2,7 @@
 <fmiModelDescription
     fmiVersion="2.0"
     modelName="fish"
-    guid="{1194d9fb-981f-8923-9365-85b8f8b99126}"
+    guid="{0e6fb36f-025f-8c4c-9fdc-5e43703239f9}"
     description="Carangiform robotic fish: Fossen 6-DOF head, Kane 2-link tail, Lighthill reactive forces, DC servos"
     version="0.1.0"
     generationTool="fish-fmu 0.1.0"
@@ -456,35 +456,35 @@
       <!-- speed -->
       <Unknown index="19" dependencies=""/>
       <!-- thrust -->
-      <Unknown index="20" dependencies=""/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <!-- side_force -->
-      <Unknown index="21" dependencies=""/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <!-- yaw_moment -->
-      <Unknown index="22" dependencies=""/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <!-- drag -->
-      <Unknown index="23" dependencies=""/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <!-- theta1 -->
-      <Unknown index="24" dependencies=""/>
+      <Unknown index="24" dependencies="2 4 5 37 39 40 52 53" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <!-- theta2 -->
-      <Unknown index="25" dependencies=""/>
+      <Unknown index="25" dependencies="2 4 37 39 40 52 53" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
       <!-- theta1_ref -->
-      <Unknown index="26" dependencies=""/>
+      <Unknown index="26" dependencies="2 4 5 39 40 52 53" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
       <!-- theta2_ref -->
-      <Unknown index="27" dependencies=""/>
+      <Unknown index="27" dependencies="2 4 39 40 52 53" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <!-- tail_tip_lateral -->
-      <Unknown index="28" dependencies=""/>
+      <Unknown index="28" dependencies="2 4 37 39 40 52 53" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
       <!-- servo_torque1 -->
-      <Unknown index="29" dependencies=""/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <!-- servo_torque2 -->
-      <Unknown index="30" dependencies=""/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <!-- servo_current1 -->
-      <Unknown index="31" dependencies=""/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <!-- servo_current2 -->
-      <Unknown index="32" dependencies=""/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <!-- electrical_power -->
-      <Unknown index="33" dependencies=""/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <!-- shaft_power -->
-      <Unknown index="34" dependencies=""/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -12,6 +12,89 @@ use crate::model::{Fish, Inputs, ModelError, Outputs, Params};
 
 const P: Params = Params::DEFAULT;
 
+/// What the fitted joint references depend on in Initialization mode (the
+/// fit at the initial phase: wave, envelope and link lengths).
+const WAVE: &[&str] = &[
+    "wavelength",
+    "amplitude_scale",
+    "c1",
+    "c2",
+    "link1_length",
+    "link2_length",
+];
+/// The same, for joint 1, whose reference carries the steering offset.
+const WAVE_1: &[&str] = &[
+    "wavelength",
+    "amplitude_scale",
+    "tail_offset",
+    "c1",
+    "c2",
+    "link1_length",
+    "link2_length",
+];
+/// Joint angles start on their references with ideal servos, else at 0.
+const JOINT: &[&str] = &[
+    "wavelength",
+    "amplitude_scale",
+    "c1",
+    "c2",
+    "link1_length",
+    "link2_length",
+    "ideal_servo",
+];
+const JOINT_1: &[&str] = &[
+    "wavelength",
+    "amplitude_scale",
+    "tail_offset",
+    "c1",
+    "c2",
+    "link1_length",
+    "link2_length",
+    "ideal_servo",
+];
+/// Every input and parameter: forces, torques and powers at the initial
+/// instant come from the solved accelerations, which involve them all.
+/// (A test checks this list against the table.)
+pub const ALL_KNOWNS: &[&str] = &[
+    "tbf",
+    "wavelength",
+    "servo_voltage",
+    "amplitude_scale",
+    "tail_offset",
+    "ballast",
+    "clamped",
+    "flow_speed",
+    "ideal_servo",
+    "internal_step",
+    "c1",
+    "c2",
+    "water_density",
+    "gravity",
+    "body_mass",
+    "head_length",
+    "cg_depth",
+    "roll_damping",
+    "pitch_damping",
+    "linear_damping",
+    "drag_coefficient",
+    "head_cross_flow_coefficient",
+    "tail_drag_coefficient",
+    "link1_length",
+    "link2_length",
+    "link1_mass",
+    "link2_mass",
+    "peduncle_depth",
+    "fin_span",
+    "added_mass_coefficient",
+    "servo_kp",
+    "servo_kd",
+    "servo_resistance",
+    "servo_torque_constant",
+    "servo_back_emf_constant",
+    "servo_friction_torque",
+    "servo_rotor_inertia",
+];
+
 define_variables! {
     /// The fish's variables; the discriminant is the value reference.
     pub enum Var: VARIABLES {
@@ -46,32 +129,47 @@ define_variables! {
             .describe("Horizontal speed of the head over ground"),
         // ---- outputs: forces ----
         Thrust = Variable::real_output("thrust").unit("N")
-            .describe("Lighthill reactive force on the fish along the head's x axis (forward positive)"),
+            .describe("Lighthill reactive force on the fish along the head's x axis (forward positive)")
+            .initial_depends_on(ALL_KNOWNS),
         SideForce = Variable::real_output("side_force").unit("N")
-            .describe("Lighthill reactive force on the fish along the head's y axis"),
+            .describe("Lighthill reactive force on the fish along the head's y axis")
+            .initial_depends_on(ALL_KNOWNS),
         YawMoment = Variable::real_output("yaw_moment").unit("N.m")
-            .describe("Lighthill reactive moment about the head's z axis"),
+            .describe("Lighthill reactive moment about the head's z axis")
+            .initial_depends_on(ALL_KNOWNS),
         Drag = Variable::real_output("drag").unit("N")
-            .describe("Resistive force along the head's x axis (positive backward)"),
+            .describe("Resistive force along the head's x axis (positive backward)")
+            .initial_depends_on(ALL_KNOWNS),
         // ---- outputs: tail and servos ----
         Theta1 = Variable::real_output("theta1").unit("rad").display_unit("deg")
-            .describe("Joint angle head-link1 (about the head's z axis)"),
+            .describe("Joint angle head-link1 (about the head's z axis)")
+            .initial_depends_on(JOINT_1),
         Theta2 = Variable::real_output("theta2").unit("rad").display_unit("deg")
-            .describe("Joint angle link1-link2 (about the head's z axis)"),
+            .describe("Joint angle link1-link2 (about the head's z axis)")
+            .initial_depends_on(JOINT),
         Theta1Ref = Variable::real_output("theta1_ref").unit("rad").display_unit("deg")
-            .describe("Reference of joint 1 (fitted body wave plus tail_offset)"),
+            .describe("Reference of joint 1 (fitted body wave plus tail_offset)")
+            .initial_depends_on(WAVE_1),
         Theta2Ref = Variable::real_output("theta2_ref").unit("rad").display_unit("deg")
-            .describe("Reference of joint 2 (fitted body wave)"),
+            .describe("Reference of joint 2 (fitted body wave)")
+            .initial_depends_on(WAVE),
         TailTipLateral = Variable::real_output("tail_tip_lateral").unit("m")
-            .describe("Lateral position of the trailing edge in the head frame (head y axis)"),
-        ServoTorque1 = Variable::real_output("servo_torque1").unit("N.m").describe("Output torque of servo 1"),
-        ServoTorque2 = Variable::real_output("servo_torque2").unit("N.m").describe("Output torque of servo 2"),
-        ServoCurrent1 = Variable::real_output("servo_current1").unit("A").describe("Motor current of servo 1"),
-        ServoCurrent2 = Variable::real_output("servo_current2").unit("A").describe("Motor current of servo 2"),
+            .describe("Lateral position of the trailing edge in the head frame (head y axis)")
+            .initial_depends_on(JOINT),
+        ServoTorque1 = Variable::real_output("servo_torque1").unit("N.m").describe("Output torque of servo 1")
+            .initial_depends_on(ALL_KNOWNS),
+        ServoTorque2 = Variable::real_output("servo_torque2").unit("N.m").describe("Output torque of servo 2")
+            .initial_depends_on(ALL_KNOWNS),
+        ServoCurrent1 = Variable::real_output("servo_current1").unit("A").describe("Motor current of servo 1")
+            .initial_depends_on(ALL_KNOWNS),
+        ServoCurrent2 = Variable::real_output("servo_current2").unit("A").describe("Motor current of servo 2")
+            .initial_depends_on(ALL_KNOWNS),
         ElectricalPower = Variable::real_output("electrical_power").unit("W")
-            .describe("Electrical power drawn by both servos"),
+            .describe("Electrical power drawn by both servos")
+            .initial_depends_on(ALL_KNOWNS),
         ShaftPower = Variable::real_output("shaft_power").unit("W")
-            .describe("Mechanical power delivered by both servo output shafts"),
+            .describe("Mechanical power delivered by both servo output shafts")
+            .initial_depends_on(ALL_KNOWNS),
         // ---- parameters: modes ----
         Clamped = Variable::boolean_parameter("clamped", P.clamped)
             .describe("Hold the head fixed in a uniform flow (flow tank with a force balance)"),
@@ -470,5 +568,33 @@ impl Reader<'_> {
         let mut out = [0u8; N];
         out.copy_from_slice(head);
         Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::variables::Causality;
+
+    #[test]
+    fn all_knowns_lists_every_input_and_parameter_once() {
+        let mut expected: Vec<&str> = VARIABLES
+            .iter()
+            .filter(|v| matches!(v.causality, Causality::Input | Causality::Parameter))
+            .map(|v| v.name)
+            .collect();
+        let mut listed = ALL_KNOWNS.to_vec();
+        expected.sort_unstable();
+        listed.sort_unstable();
+        assert_eq!(listed, expected);
+    }
+
+    #[test]
+    fn start_values_are_the_models_defaults() {
+        let values = Values::at_start(&MODEL_INFO);
+        assert_eq!(params_from(&values), Params::DEFAULT);
+        let (inputs, rates) = inputs_from(&values);
+        assert_eq!(inputs, Inputs::DEFAULT);
+        assert_eq!(rates, Inputs::CONSTANT);
     }
 }

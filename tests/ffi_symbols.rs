@@ -74,7 +74,6 @@ fn run(tool: &str, args: &[&str]) -> String {
 }
 
 #[test]
-#[ignore = "fmi-sys exports its own `callback_log`; needs a build.rs that hides it (see the fmi report)"]
 fn exports_exactly_the_fmi2_functions() {
     let listing = run("nm", &["-D", "--defined-only"]);
     // Lines are "address type name"; every defined dynamic symbol counts.
