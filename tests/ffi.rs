@@ -33,6 +33,7 @@ use fmi_sys::fmi2::*;
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
+#[cfg_attr(not(feature = "panic-probe"), allow(dead_code))]
 const FATAL: fmi2Status = fmi2Status_fmi2Fatal;
 const CS: fmi2Type = fmi2Type_fmi2CoSimulation;
 

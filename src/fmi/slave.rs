@@ -38,14 +38,14 @@ impl Values {
                 Some(Start::String(x)) => values.strings[i] = x.to_owned(),
                 None => {}
             }
-            debug_assert!(match (v.var_type, v.start) {
-                (_, None) => true,
-                (VarType::Real, Some(Start::Real(_))) => true,
-                (VarType::Integer, Some(Start::Integer(_))) => true,
-                (VarType::Boolean, Some(Start::Boolean(_))) => true,
-                (VarType::String, Some(Start::String(_))) => true,
-                _ => false,
-            });
+            debug_assert!(matches!(
+                (v.var_type, v.start),
+                (_, None)
+                    | (VarType::Real, Some(Start::Real(_)))
+                    | (VarType::Integer, Some(Start::Integer(_)))
+                    | (VarType::Boolean, Some(Start::Boolean(_)))
+                    | (VarType::String, Some(Start::String(_)))
+            ));
         }
         values
     }

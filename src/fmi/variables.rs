@@ -1,6 +1,6 @@
 //! The variable table: one source of truth for an FMU's interface.
 //!
-//! A model declares its variables once, with [`define_variables!`]; the value
+//! A model declares its variables once, with [`define_variables!`](crate::define_variables); the value
 //! references, the getters and setters, the start values, the
 //! modelDescription.xml and the GUID are all derived from that table.
 
@@ -183,7 +183,7 @@ impl Variable {
         self
     }
 
-    /// Sets the legal range [min, max].
+    /// Sets the legal range \[min, max\].
     pub const fn range(mut self, min: f64, max: f64) -> Self {
         self.min = Some(min);
         self.max = Some(max);

@@ -4,9 +4,9 @@
 //!
 //! # Equations of motion
 //!
-//! Generalized speeds u = [nu; dtheta] = [u v w p q r, dtheta_1 .. dtheta_n]
+//! Generalized speeds u = \[nu; dtheta\] = \[u v w p q r, dtheta_1 .. dtheta_n\]
 //! (head body frame, NED). For every link i the spatial velocity of its
-//! proximal joint p_i is V_i = [v_{p_i}; omega_i] = J_i(theta) u with
+//! proximal joint p_i is V_i = \[v_{p_i}; omega_i\] = J_i(theta) u with
 //!
 //! ```text
 //! v_{p_i}  = v0 + omega0 x p_i + sum_{j<i} dtheta_j z x (p_i - p_j)
@@ -54,18 +54,18 @@ use super::wave::{BodyWave, JointReference, fit_joints};
 /// The control inputs of the fish. Defaults: the FMU's start values.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Inputs {
-    /// Tail-beat frequency f [Hz]. Default 1.
+    /// Tail-beat frequency f \[Hz\]. Default 1.
     pub tbf: f64,
-    /// Wavelength lambda of the body wave [m]. Default 0.74 (one body length).
+    /// Wavelength lambda of the body wave \[m\]. Default 0.74 (one body length).
     pub wavelength: f64,
-    /// Supply voltage of the servos [V]; <= 0 leaves the tail unpowered. Default 6.
+    /// Supply voltage of the servos \[V\]; <= 0 leaves the tail unpowered. Default 6.
     pub servo_voltage: f64,
-    /// Scale A of the body-wave envelope [1]. Default 1.
+    /// Scale A of the body-wave envelope \[1\]. Default 1.
     pub amplitude_scale: f64,
-    /// Offset added to the first joint's reference [rad]; positive turns the
+    /// Offset added to the first joint's reference \[rad\]; positive turns the
     /// fish toward positive yaw. Default 0.
     pub tail_offset: f64,
-    /// Ballast mass above neutral buoyancy [kg]; positive sinks. Default 0.
+    /// Ballast mass above neutral buoyancy \[kg\]; positive sinks. Default 0.
     pub ballast: f64,
 }
 
@@ -116,7 +116,7 @@ pub enum ModelError {
     InvalidParameter(String),
     /// An input is out of its physical range (non-positive wavelength, ...).
     InvalidInput(String),
-    /// The state or its derivative became NaN or infinite at this time [s].
+    /// The state or its derivative became NaN or infinite at this time \[s\].
     NonFinite { time: f64 },
     /// The head pitched to +-90 degrees, where Euler angles are singular.
     PitchSingularity { time: f64 },
@@ -153,11 +153,11 @@ impl std::error::Error for ModelError {}
 /// What one joint is doing.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct JointOutput {
-    /// Joint angle theta_i [rad] (about the head's z axis).
+    /// Joint angle theta_i \[rad\] (about the head's z axis).
     pub theta: f64,
-    /// Joint rate [rad/s].
+    /// Joint rate \[rad/s\].
     pub dtheta: f64,
-    /// Reference angle [rad].
+    /// Reference angle \[rad\].
     pub theta_ref: f64,
     /// The servo's operating point (with ideal servos: the torque needed,
     /// and zero electrical quantities).
@@ -167,30 +167,30 @@ pub struct JointOutput {
 /// Everything the fish reports at one instant.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Outputs {
-    /// Time [s].
+    /// Time \[s\].
     pub time: f64,
-    /// Pose eta = [x y z phi theta psi] (NED) [m, rad].
+    /// Pose eta = \[x y z phi theta psi\] (NED) \[m, rad\].
     pub eta: Vector6<f64>,
-    /// Body velocities nu = [u v w p q r] [m/s, rad/s].
+    /// Body velocities nu = \[u v w p q r\] \[m/s, rad/s\].
     pub nu: Vector6<f64>,
-    /// Horizontal speed over ground [m/s].
+    /// Horizontal speed over ground \[m/s\].
     pub speed: f64,
     /// Lighthill reactive force and moment on the fish about the head origin,
-    /// head frame: [X Y Z K M N] [N, N m].
+    /// head frame: \[X Y Z K M N\] \[N, N m\].
     pub reactive: Vector6<f64>,
-    /// Resistive force along the head's x axis, positive backward [N].
+    /// Resistive force along the head's x axis, positive backward \[N\].
     pub drag: f64,
-    /// Power dissipated by resistive forces (>= 0) [W].
+    /// Power dissipated by resistive forces (>= 0) \[W\].
     pub drag_power: f64,
-    /// Power shed into the wake at the trailing edge, -F_TE . v_TE [W].
+    /// Power shed into the wake at the trailing edge, -F_TE . v_TE \[W\].
     pub shed_power: f64,
-    /// Mechanical power of all servo shafts, sum tau_i dtheta_i [W].
+    /// Mechanical power of all servo shafts, sum tau_i dtheta_i \[W\].
     pub shaft_power: f64,
-    /// Electrical power of all servos [W].
+    /// Electrical power of all servos \[W\].
     pub electrical_power: f64,
-    /// Trailing-edge position in the head frame [m].
+    /// Trailing-edge position in the head frame \[m\].
     pub tail_tip: Vector3<f64>,
-    /// Trailing-edge velocity relative to the water, head frame [m/s].
+    /// Trailing-edge velocity relative to the water, head frame \[m/s\].
     pub tail_tip_velocity: Vector3<f64>,
     /// Unit direction of the last link (tailward), head frame.
     pub last_link_direction: Vector3<f64>,
@@ -199,17 +199,17 @@ pub struct Outputs {
 }
 
 impl Outputs {
-    /// Thrust: reactive force along the head's x axis, forward positive [N].
+    /// Thrust: reactive force along the head's x axis, forward positive \[N\].
     pub fn thrust(&self) -> f64 {
         self.reactive[0]
     }
 
-    /// Side force: reactive force along the head's y axis [N].
+    /// Side force: reactive force along the head's y axis \[N\].
     pub fn side_force(&self) -> f64 {
         self.reactive[1]
     }
 
-    /// Yaw moment of the reactive forces about the head's z axis [N m].
+    /// Yaw moment of the reactive forces about the head's z axis \[N m\].
     pub fn yaw_moment(&self) -> f64 {
         self.reactive[5]
     }
@@ -218,16 +218,16 @@ impl Outputs {
 /// The head: a prolate spheroid sized so that the fish is neutrally buoyant.
 #[derive(Debug, Clone, PartialEq)]
 struct Head {
-    /// Semi-axes a > b [m].
+    /// Semi-axes a > b \[m\].
     a: f64,
     b: f64,
-    /// Mass without ballast [kg].
+    /// Mass without ballast \[kg\].
     mass: f64,
-    /// Displaced volume [m3].
+    /// Displaced volume \[m3\].
     volume: f64,
-    /// Inertia about the CG [kg m2].
+    /// Inertia about the CG \[kg m2\].
     inertia: Matrix3<f64>,
-    /// CG and CB in the body frame [m].
+    /// CG and CB in the body frame \[m\].
     r_g: Vector3<f64>,
     r_b: Vector3<f64>,
     /// Lamb's added mass of the spheroid.
@@ -256,16 +256,16 @@ const NH: usize = 6;
 /// Per-link kinematic quantities of one evaluation (head frame).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 struct LinkKinematics {
-    /// Joint position p_i [m].
+    /// Joint position p_i \[m\].
     p: Vector3<f64>,
-    /// Joint velocity relative to the head frame [m/s].
+    /// Joint velocity relative to the head frame \[m/s\].
     p_dot: Vector3<f64>,
     /// Bias (velocity-product) acceleration of p_i relative to the head frame.
     p_ddot_bias: Vector3<f64>,
     /// Link direction e_i and normal n_i.
     e: Vector3<f64>,
     n: Vector3<f64>,
-    /// Sum of joint rates up to and including this link [rad/s].
+    /// Sum of joint rates up to and including this link \[rad/s\].
     omega_rel: f64,
 }
 
@@ -311,7 +311,7 @@ impl Workspace {
     }
 }
 
-/// Index layout of the state vector y = [eta(6), nu(6), theta(n), dtheta(n), phase].
+/// Index layout of the state vector y = \[eta(6), nu(6), theta(n), dtheta(n), phase\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Layout {
     n: usize,
@@ -336,9 +336,9 @@ impl Layout {
 #[derive(Debug, Clone)]
 pub struct Fish {
     body: Body,
-    /// Time [s].
+    /// Time \[s\].
     time: f64,
-    /// Origin of the internal time grid [s].
+    /// Origin of the internal time grid \[s\].
     grid_origin: f64,
     /// State y (see [`Layout`]).
     state: Vec<f64>,
@@ -422,7 +422,7 @@ impl Fish {
         self.refresh_outputs(inputs)
     }
 
-    /// Origin of the internal step grid [s].
+    /// Origin of the internal step grid \[s\].
     pub fn grid_origin(&self) -> f64 {
         self.grid_origin
     }
@@ -438,7 +438,7 @@ impl Fish {
         self.body.tail.len()
     }
 
-    /// Current time [s].
+    /// Current time \[s\].
     pub fn time(&self) -> f64 {
         self.time
     }
@@ -448,7 +448,7 @@ impl Fish {
         &self.body.params
     }
 
-    /// The state vector y = [eta(6), nu(6), theta(n), dtheta(n), phase].
+    /// The state vector y = \[eta(6), nu(6), theta(n), dtheta(n), phase\].
     pub fn state(&self) -> &[f64] {
         &self.state
     }
@@ -479,7 +479,7 @@ impl Fish {
         &self.outputs
     }
 
-    /// Head semi-axes (a, b) [m], derived for neutral buoyancy.
+    /// Head semi-axes (a, b) \[m\], derived for neutral buoyancy.
     pub fn head_semi_axes(&self) -> (f64, f64) {
         (self.body.head.a, self.body.head.b)
     }
@@ -663,7 +663,8 @@ impl Params {
                 )));
             }
         }
-        if !(self.servo.friction_smoothing_rate > 0.0) {
+        if self.servo.friction_smoothing_rate.is_nan() || self.servo.friction_smoothing_rate <= 0.0
+        {
             return Err(ModelError::InvalidParameter(
                 "the friction smoothing rate must be > 0".into(),
             ));
@@ -695,7 +696,7 @@ fn validate_inputs(i: &Inputs) -> Result<(), ModelError> {
             i.tbf
         )));
     }
-    if !(i.wavelength > 0.0) {
+    if i.wavelength.is_nan() || i.wavelength <= 0.0 {
         return Err(ModelError::InvalidInput(format!(
             "wavelength = {} m must be > 0",
             i.wavelength
@@ -710,7 +711,7 @@ impl Head {
     /// (4/3) pi a b^2 rho = m_head.
     fn new(p: &Params, tail_mass: f64) -> Result<Head, ModelError> {
         let mass = p.body_mass - tail_mass;
-        if !(mass > 0.0) {
+        if mass.is_nan() || mass <= 0.0 {
             return Err(ModelError::InvalidParameter(format!(
                 "body_mass = {} kg must exceed the tail's {} kg",
                 p.body_mass, tail_mass
@@ -719,7 +720,7 @@ impl Head {
         let a = 0.5 * p.head_length;
         let volume = mass / p.water_density;
         let b = (3.0 * volume / (4.0 * std::f64::consts::PI * a)).sqrt();
-        if !(b < a) {
+        if b.is_nan() || b >= a {
             return Err(ModelError::InvalidParameter(format!(
                 "the head must be a prolate spheroid: head_length = {} m gives a = {a} m, \
                  but neutral buoyancy needs b = {b} m",
@@ -1058,15 +1059,15 @@ impl Dynamics<'_> {
     }
 }
 
-/// Gauss-Legendre nodes and weights on [-1, 1], 6 points, for the drag
+/// Gauss-Legendre nodes and weights on \[-1, 1\], 6 points, for the drag
 /// strips (|w| w is not polynomial along the link).
 const GAUSS6: [(f64, f64); 6] = [
-    (-0.932_469_514_203_152_1, 0.171_324_492_379_170_3),
-    (-0.661_209_386_466_264_5, 0.360_761_573_048_138_6),
-    (-0.238_619_186_083_196_9, 0.467_913_934_572_691_0),
-    (0.238_619_186_083_196_9, 0.467_913_934_572_691_0),
-    (0.661_209_386_466_264_5, 0.360_761_573_048_138_6),
-    (0.932_469_514_203_152_1, 0.171_324_492_379_170_3),
+    (-0.932_469_514_203_152, 0.171_324_492_379_170),
+    (-0.661_209_386_466_265, 0.360_761_573_048_139),
+    (-0.238_619_186_083_197, 0.467_913_934_572_691),
+    (0.238_619_186_083_197, 0.467_913_934_572_691),
+    (0.661_209_386_466_265, 0.360_761_573_048_139),
+    (0.932_469_514_203_152, 0.171_324_492_379_170),
 ];
 
 impl OdeSystem for Dynamics<'_> {

@@ -25,13 +25,13 @@
 
 use nalgebra::Vector3;
 
-/// Virtual mass per unit length of a section of depth `s` [kg/m]:
+/// Virtual mass per unit length of a section of depth `s` \[kg/m\]:
 /// m = (pi/4) rho s^2 beta (Lighthill 1970; beta = 1 for a thin plate).
 pub fn virtual_mass_per_length(rho: f64, beta: f64, s: f64) -> f64 {
     std::f64::consts::FRAC_PI_4 * rho * s * s * beta
 }
 
-/// The trailing-edge term of Lighthill's (1971) reactive force [N]:
+/// The trailing-edge term of Lighthill's (1971) reactive force \[N\]:
 /// F_TE = -m u w n + (1/2) m w^2 tau, with u = v.tau, w = v.n, where `v` is
 /// the TE's velocity relative to the water, `tau` the unit tangent pointing
 /// from the TE toward the head, `n` a unit normal in the plane of motion and
@@ -50,13 +50,13 @@ pub fn trailing_edge_force(
 }
 
 /// Moments mu_k = ∫_0^L m(s) s^k ds (k = 0, 1, 2) of the virtual mass along
-/// one straight link, s measured from the link's proximal joint [kg m^k].
+/// one straight link, s measured from the link's proximal joint \[kg m^k\].
 ///
 /// For a link whose sections all have the normal n, the momentum of the
 /// water it carries is P = n (mu0 w0 + mu1 Omega) and its moment about the
 /// joint H = z (mu1 w0 + mu2 Omega), where w0 is the normal velocity of the
 /// joint and Omega the link's yaw rate: the link's added mass is the 6x6
-/// spatial inertia [[mu0 n n^T, mu1 n z^T], [mu1 z n^T, mu2 z z^T]].
+/// spatial inertia [\[mu0 n n^T, mu1 n z^T\], \[mu1 z n^T, mu2 z z^T\]].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct LinkAddedMass {
     pub mu0: f64,
@@ -65,7 +65,7 @@ pub struct LinkAddedMass {
 }
 
 impl LinkAddedMass {
-    /// Integrates m(s) = (pi/4) rho beta depth(s)^2 over [0, length] with
+    /// Integrates m(s) = (pi/4) rho beta depth(s)^2 over \[0, length\] with
     /// 3-point Gauss-Legendre quadrature: exact when the depth is linear
     /// along the link (integrand of degree <= 4), as it is in this model.
     pub fn of_link(rho: f64, beta: f64, length: f64, depth: impl Fn(f64) -> f64) -> Self {
@@ -82,7 +82,7 @@ impl LinkAddedMass {
     }
 }
 
-/// Gauss-Legendre nodes and weights on [-1, 1], 3 points (exact to degree 5).
+/// Gauss-Legendre nodes and weights on \[-1, 1\], 3 points (exact to degree 5).
 const GAUSS3: [(f64, f64); 3] = [
     (-0.774_596_669_241_483_4, 5.0 / 9.0),
     (0.0, 8.0 / 9.0),

@@ -11,54 +11,54 @@ use super::servo::ServoParams;
 /// [`Params::validate`] before building a [`Fish`](super::Fish).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Params {
-    /// Water density rho [kg/m3]. Default 1000 (fresh water, as in a test tank).
+    /// Water density rho \[kg/m3\]. Default 1000 (fresh water, as in a test tank).
     pub water_density: f64,
-    /// Gravitational acceleration g [m/s2]. Default 9.81.
+    /// Gravitational acceleration g \[m/s2\]. Default 9.81.
     pub gravity: f64,
-    /// Total mass of the fish at zero ballast [kg]. Default 4.5 (paper).
+    /// Total mass of the fish at zero ballast \[kg\]. Default 4.5 (paper).
     /// The head's volume is sized so that the fish is neutrally buoyant.
     pub body_mass: f64,
-    /// Length of the head, 2a of the prolate spheroid [m]. Default 0.44: the
+    /// Length of the head, 2a of the prolate spheroid \[m\]. Default 0.44: the
     /// paper's 0.74 m body less the 0.30 m tail.
     pub head_length: f64,
-    /// Distance BG of the centre of gravity below the centre of buoyancy [m].
+    /// Distance BG of the centre of gravity below the centre of buoyancy \[m\].
     /// Default 0.015: the paper gives none; a battery low in the hull is the
     /// usual way to make a fish robot roll-stable (roll period about 0.7 s).
     pub cg_depth: f64,
-    /// Linear roll damping K_p [N m s/rad]. Default 0.02 (damping ratio about
+    /// Linear roll damping K_p \[N m s/rad\]. Default 0.02 (damping ratio about
     /// 0.1 at the default BG): the paper gives none; fins and appendages damp
     /// roll, which the inviscid spheroid alone would not.
     pub roll_damping: f64,
-    /// Linear pitch damping M_q [N m s/rad]. Default 0.02, as for roll.
+    /// Linear pitch damping M_q \[N m s/rad\]. Default 0.02, as for roll.
     pub pitch_damping: f64,
-    /// Linear damping of surge, sway and heave [N s/m]. Default 0: the
+    /// Linear damping of surge, sway and heave \[N s/m\]. Default 0: the
     /// quadratic terms dominate at swimming speeds, and a linear term would
     /// break the stride-length scaling of Lighthill theory.
     pub linear_damping: f64,
     /// Pressure-drag coefficient Cd of the head in surge, on the frontal area
-    /// pi b^2 [1]. Default 0.35 (paper: 0.3 to 0.4 from CFD).
+    /// pi b^2 \[1\]. Default 0.35 (paper: 0.3 to 0.4 from CFD).
     pub drag_coefficient: f64,
-    /// Cross-flow drag coefficient of the head's circular sections [1].
+    /// Cross-flow drag coefficient of the head's circular sections \[1\].
     /// Default 1.0 (a circular cylinder at subcritical Reynolds number).
     pub head_cross_flow_coefficient: f64,
-    /// Cross-flow drag coefficient of the tail's flat sections [1]. Default
+    /// Cross-flow drag coefficient of the tail's flat sections \[1\]. Default
     /// 1.0: a flat plate normal to the flow has about 2, but the tail meets
     /// the flow at small incidence over most of the cycle.
     pub tail_drag_coefficient: f64,
-    /// Length of tail link 1 (the peduncle) [m]. Default 0.15.
+    /// Length of tail link 1 (the peduncle) \[m\]. Default 0.15.
     pub link1_length: f64,
-    /// Length of tail link 2 (carrying the caudal fin) [m]. Default 0.15: the
+    /// Length of tail link 2 (carrying the caudal fin) \[m\]. Default 0.15: the
     /// trailing edge is 0.30 m behind the tail root, as in the notes' example.
     pub link2_length: f64,
-    /// Mass of tail link 1 [kg]. Default 0.15: one HS-5646WP (61 g) and its
+    /// Mass of tail link 1 \[kg\]. Default 0.15: one HS-5646WP (61 g) and its
     /// frame.
     pub link1_mass: f64,
-    /// Mass of tail link 2 [kg]. Default 0.10: the second servo's horn, the
+    /// Mass of tail link 2 \[kg\]. Default 0.10: the second servo's horn, the
     /// link and the fin.
     pub link2_mass: f64,
-    /// Depth (vertical extent) of the tail at the peduncle [m]. Default 0.05.
+    /// Depth (vertical extent) of the tail at the peduncle \[m\]. Default 0.05.
     pub peduncle_depth: f64,
-    /// Span (depth) s of the caudal fin at the trailing edge [m]. Default
+    /// Span (depth) s of the caudal fin at the trailing edge \[m\]. Default
     /// 0.05: the paper gives none. Calibrated (docs/MODEL.md): with the
     /// paper's wave and servos this brings the 6 V speed peak to 21.5 cm/s
     /// at 1.4 Hz, against the paper's 17.3 cm/s near 1.1 Hz. A fin of 0.10 m
@@ -66,13 +66,13 @@ pub struct Params {
     /// reports: the real robot has losses this model lacks (skin friction,
     /// fin flexibility, leaks), and the fin span stands in for them.
     pub fin_span: f64,
-    /// Lighthill's added-mass coefficient beta of the tail sections [1],
+    /// Lighthill's added-mass coefficient beta of the tail sections \[1\],
     /// m = (pi/4) rho s^2 beta. Default 1.0 (Lighthill 1970).
     pub added_mass_coefficient: f64,
-    /// Envelope coefficient c1 of the body wave [1]. Default 0.002 (paper,
+    /// Envelope coefficient c1 of the body wave \[1\]. Default 0.002 (paper,
     /// read in SI per the notes).
     pub c1: f64,
-    /// Envelope coefficient c2 of the body wave [1/m]. Default 0.835 (paper's
+    /// Envelope coefficient c2 of the body wave \[1/m\]. Default 0.835 (paper's
     /// 0.00835 1/cm in SI).
     pub c2: f64,
     /// The servos (identical for every joint).
@@ -80,13 +80,13 @@ pub struct Params {
     /// Head held fixed in a uniform flow (flow tank with a force balance).
     /// Default false (free swimming).
     pub clamped: bool,
-    /// Speed of the uniform flow coming from ahead in clamped mode [m/s].
+    /// Speed of the uniform flow coming from ahead in clamped mode \[m/s\].
     /// Default 0.
     pub flow_speed: f64,
     /// Joints follow their references exactly (prescribed kinematics); the
     /// servo torque reported is the one needed to do so. Default false.
     pub ideal_servo: bool,
-    /// Internal integration step of RK4 [s]. Default 0.001 (the servo loop is
+    /// Internal integration step of RK4 \[s\]. Default 0.001 (the servo loop is
     /// the stiffest part; see docs/convergence.md).
     pub internal_step: f64,
 }

@@ -22,9 +22,9 @@ use super::params::Params;
 /// One rigid link of the tail.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Link {
-    /// Length L_i [m].
+    /// Length L_i \[m\].
     pub length: f64,
-    /// Mass m_i [kg].
+    /// Mass m_i \[kg\].
     pub mass: f64,
 }
 
@@ -61,9 +61,9 @@ pub struct Tail {
     /// Added-mass moments of each link about its proximal joint.
     pub added_mass: Vec<LinkAddedMass>,
     /// Depth of each link at its proximal joint and its gradient along the
-    /// link [m], [1]: depth(s) = depth0 + slope s.
+    /// link \[m\], \[1\]: depth(s) = depth0 + slope s.
     pub depth: Vec<(f64, f64)>,
-    /// Virtual mass per unit length at the TE, m = (pi/4) rho s^2 beta [kg/m].
+    /// Virtual mass per unit length at the TE, m = (pi/4) rho s^2 beta \[kg/m\].
     pub te_virtual_mass: f64,
 }
 
@@ -112,12 +112,12 @@ impl Tail {
         self.links.is_empty()
     }
 
-    /// Total length of the tail [m].
+    /// Total length of the tail \[m\].
     pub fn length(&self) -> f64 {
         self.links.iter().map(|l| l.length).sum()
     }
 
-    /// Total mass of the tail [kg].
+    /// Total mass of the tail \[kg\].
     pub fn mass(&self) -> f64 {
         self.links.iter().map(|l| l.mass).sum()
     }
