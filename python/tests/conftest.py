@@ -1,0 +1,31 @@
+"""Shared fixtures: the FMU under test.
+
+``FISH_FMU`` names the FMU to test; without it the tests build the current
+tree's FMU with the packager (``cargo run --release -p fmu``, quick when it
+is up to date), so they never test a stale archive.
+"""
+
+import os
+from pathlib import Path
+
+import pytest
+
+from fishtools.fmu import FishFMU, build_fmu
+
+
+@pytest.fixture(scope="session")
+def fmu_path() -> Path:
+    named = os.environ.get("FISH_FMU")
+    if named:
+        path = Path(named)
+        assert path.is_file(), f"FISH_FMU={named} does not exist"
+        return path
+    return build_fmu()
+
+
+@pytest.fixture(scope="session")
+def defaults(fmu_path) -> dict:
+    """Start values of every Real parameter and input, from the FMU."""
+    with FishFMU(fmu_path) as fish:
+        return {name: fish.start_value(name) for name, v in fish.variables.items()
+                if v.type == "Real" and v.start is not None}
