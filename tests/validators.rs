@@ -416,3 +416,42 @@ fn documented_python_example_runs() {
     assert_eq!(numbers.len(), 3, "{line}");
     assert!(numbers.iter().all(|x| x.is_finite()), "{line}");
 }
+
+#[test]
+fn rust_fmi_importer_loads_and_steps_it() {
+    // A second importer, independent of fmpy: rust-fmi (the `fmi` crate)
+    // unzips fish.fmu, parses its XML, dlopens fish.so and co-simulates it.
+    use fmi::fmi2::import::Fmi2Import;
+    use fmi::fmi2::instance::{CoSimulation, Common};
+    use fmi::traits::FmiImport;
+
+    let import: Fmi2Import = fmi::import::from_path(fmu()).expect("rust-fmi loads fish.fmu");
+    assert_eq!(import.model_description().fmi_version, "2.0");
+    let mut cs = import
+        .instantiate_cs("rust-fmi", false, false)
+        .expect("fmi2Instantiate through rust-fmi");
+    let vr = |name: &str| {
+        MODEL_INFO
+            .variables
+            .iter()
+            .position(|v| v.name == name)
+            .unwrap_or_else(|| panic!("no variable {name}")) as u32
+    };
+    cs.setup_experiment(None, 0.0, Some(5.0)).expect("setup");
+    cs.enter_initialization_mode().expect("enter init");
+    cs.set_real(&[vr("tbf")], &[1.2]).expect("set tbf");
+    cs.exit_initialization_mode().expect("exit init");
+    let h = 0.01;
+    for k in 0..500 {
+        cs.do_step(k as f64 * h, h, true).expect("doStep");
+    }
+    let mut out = [0.0; 3];
+    cs.get_real(&[vr("x"), vr("speed"), vr("tbf")], &mut out).expect("get");
+    // After 5 s from rest at 1.2 Hz the fish has swum forward: the speed
+    // rises toward its steady ~0.19 m/s (docs/MODEL.md) with a time constant
+    // of a few seconds, so x lies between 0.1 m and 5 s at the steady speed.
+    assert!(out[0] > 0.1 && out[0] < 5.0 * 0.25, "x = {} m after 5 s", out[0]);
+    assert!(out[1] > 0.05 && out[1] < 0.3, "speed = {} m/s", out[1]);
+    assert_eq!(out[2], 1.2);
+    cs.terminate().expect("terminate");
+}
