@@ -1,0 +1,209 @@
+"""fish.fmu through fmpy's FMU2Slave, the way a Python importer drives it.
+
+Every exported function is called; the error paths of the FMU issue (NaN,
+unknown value references, out-of-range values, illegal call sequences,
+unsupported functions) return errors and leave the instance's values intact;
+FMU states and their serialized bytes continue bit-identically; Reset
+reproduces a fresh run bit-identically.
+"""
+
+import math
+import shutil
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave, fmi2LastSuccessfulTime, fmi2Terminated, fmi2DoStepStatus
+
+H = 0.01  # communication step [s]
+
+
+@pytest.fixture(scope="module")
+def unzipped(fmu_path):
+    directory = extract(str(fmu_path))
+    yield directory
+    shutil.rmtree(directory, ignore_errors=True)
+
+
+@pytest.fixture(scope="module")
+def md(fmu_path):
+    return read_model_description(str(fmu_path))
+
+
+@pytest.fixture(scope="module")
+def vr(md):
+    return {v.name: v.valueReference for v in md.modelVariables}
+
+
+def new_slave(md, unzipped, name="inst"):
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    s.instantiate()
+    return s
+
+
+def start(s, t0=0.0):
+    s.setupExperiment(startTime=t0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+
+
+def run(s, vr, seconds, t=0.0):
+    """Steps `seconds` from `t`; returns the outputs' bits at the end."""
+    for k in range(round(seconds / H)):
+        s.doStep(t + k * H, H)
+    names = ["x", "y", "yaw", "speed", "thrust", "theta1", "theta2", "electrical_power"]
+    return s.getReal([vr[n] for n in names])
+
+
+def test_every_function_answers(md, unzipped, vr):
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="all")
+    assert s.getTypesPlatform() == "default"
+    assert s.getVersion() == "2.0"
+    s.instantiate(loggingOn=True)
+    s.setDebugLogging(True, ["logAll", "logCalls"])
+    s.setDebugLogging(False, [])
+    s.setupExperiment(tolerance=1e-6, startTime=0.0, stopTime=10.0)
+    s.setReal([vr["tbf"]], [1.5])
+    s.setBoolean([vr["ideal_servo"]], [False])
+    s.setInteger([], [])
+    s.setString([], [])
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    assert s.getReal([vr["tbf"]]) == [1.5]
+    assert s.getBoolean([vr["clamped"]]) == [False]
+    assert s.getInteger([]) == []
+    assert s.getString([]) == []
+    # Input derivatives (canInterpolateInputs): a ramp of the tail offset.
+    s.setRealInputDerivatives([vr["tail_offset"]], [1], [0.01])
+    s.doStep(0.0, H)
+    assert s.getStatus(fmi2DoStepStatus) == 0
+    assert s.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(H, abs=1e-15)
+    assert s.getBooleanStatus(fmi2Terminated) is False
+    # Declared unsupported (flags false in the XML): errors, logged.
+    with pytest.raises(FMICallException):
+        s.getRealOutputDerivatives([vr["x"]], [1])
+    s.reset()
+    start(s)
+    with pytest.raises(FMICallException):
+        s.getDirectionalDerivative([vr["x"]], [vr["tbf"]], [1.0])
+    s.reset()
+    start(s)
+    with pytest.raises(FMICallException):
+        s.cancelStep()  # never pending: an illegal call
+    s.reset()
+    start(s)
+    state = s.getFMUstate()
+    serialized = s.serializeFMUstate(state)
+    assert len(serialized) > 0
+    state2 = s.deSerializeFMUstate(serialized)
+    s.setFMUstate(state2)
+    s.freeFMUstate(state)
+    s.freeFMUstate(state2)
+    s.doStep(0.0, H)
+    s.terminate()
+    s.freeInstance()
+
+
+def test_nan_and_out_of_range_values_are_rejected_and_the_old_value_kept(md, unzipped, vr):
+    s = new_slave(md, unzipped, "bad-values")
+    for name, bad in [("tbf", math.nan), ("tbf", math.inf), ("tbf", -1.0),
+                      ("wavelength", 0.0), ("servo_voltage", -math.inf), ("fin_span", math.nan)]:
+        # Gets are legal from Initialization mode on (FMI 2.0 state table).
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        before = s.getReal([vr[name]])
+        with pytest.raises(FMICallException):
+            s.setReal([vr[name]], [bad])
+        # After an error only gets, Reset and FreeInstance work: the value is intact.
+        assert s.getReal([vr[name]]) == before, name
+        s.reset()
+    s.freeInstance()
+
+
+def test_unknown_value_reference_is_an_error(md, unzipped, vr):
+    s = new_slave(md, unzipped, "unknown-vr")
+    unknown = max(vr.values()) + 1
+    with pytest.raises(FMICallException):
+        s.getReal([unknown])
+    s.reset()
+    with pytest.raises(FMICallException):
+        s.setReal([unknown], [1.0])
+    s.freeInstance()
+
+
+def test_illegal_call_sequences_are_errors_and_only_get_reset_free_work_after(md, unzipped, vr):
+    s = new_slave(md, unzipped, "sequence")
+    with pytest.raises(FMICallException):
+        s.doStep(0.0, H)  # before initialization
+    # In the Error state a get still answers; another step does not.
+    assert s.getReal([vr["tbf"]]) == [1.0]
+    with pytest.raises(FMICallException):
+        s.setReal([vr["tbf"]], [1.2])
+    s.reset()
+    start(s)
+    with pytest.raises(FMICallException):
+        s.doStep(0.0, -H)  # negative step
+    s.reset()
+    start(s)
+    with pytest.raises(FMICallException):
+        s.doStep(5.0, H)  # not the current communication point
+    s.reset()
+    start(s)
+    with pytest.raises(FMICallException):
+        s.setReal([vr["fin_span"]], [0.1])  # a fixed parameter after initialization
+    s.freeInstance()
+
+
+def test_fmu_state_and_serialized_state_continue_bit_identically(md, unzipped, vr):
+    s = new_slave(md, unzipped, "states")
+    start(s)
+    run(s, vr, 1.0)
+    state = s.getFMUstate()
+    serialized = s.serializeFMUstate(state)
+    first = run(s, vr, 1.0, t=1.0)
+    s.setFMUstate(state)
+    again = run(s, vr, 1.0, t=1.0)
+    assert again == first  # floats compared exactly: bit-identical
+    # A fresh instance continues from the serialized bytes.
+    other = new_slave(md, unzipped, "states-2")
+    start(other)
+    restored = other.deSerializeFMUstate(serialized)
+    other.setFMUstate(restored)
+    assert run(other, vr, 1.0, t=1.0) == first
+    # Truncated or corrupted bytes are errors, never a crash.
+    with pytest.raises(FMICallException):
+        other.deSerializeFMUstate(serialized[:-9])
+    corrupted = bytearray(serialized)
+    corrupted[len(corrupted) // 2] ^= 0x40
+    with pytest.raises(FMICallException):
+        other.deSerializeFMUstate(bytes(corrupted))
+    s.freeFMUstate(state)
+    other.freeFMUstate(restored)
+    s.freeInstance()
+    other.freeInstance()
+
+
+def test_reset_reproduces_a_fresh_run_bit_identically(md, unzipped, vr):
+    s = new_slave(md, unzipped, "reset")
+    s.setupExperiment(startTime=0.0)
+    s.setReal([vr["tbf"]], [1.7])
+    s.setReal([vr["fin_span"]], [0.08])
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    run(s, vr, 0.5)
+    s.reset()
+    # Every start value is back exactly (read in Initialization mode).
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    for v in md.modelVariables:
+        if v.type == "Real" and v.start is not None:
+            assert s.getReal([v.valueReference]) == [float(v.start)], v.name
+    s.exitInitializationMode()
+    after_reset = run(s, vr, 1.0)
+    fresh = new_slave(md, unzipped, "fresh")
+    start(fresh)
+    assert run(fresh, vr, 1.0) == after_reset
+    s.freeInstance()
+    fresh.freeInstance()
