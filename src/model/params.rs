@@ -62,9 +62,9 @@ pub struct Params {
     /// 0.05: the paper gives none. Calibrated (docs/MODEL.md): with the
     /// paper's wave and servos this brings the 6 V speed peak to 21.5 cm/s
     /// at 1.4 Hz, against the paper's 17.3 cm/s near 1.1 Hz. A fin of 0.10 m
-    /// (0.14 L, typical of fish) swims about 1.7 times faster than the paper
+    /// (0.14 L, typical of fish) peaks at 32 cm/s, 1.85 times what the paper
     /// reports: the real robot has losses this model lacks (skin friction,
-    /// fin flexibility, leaks), and the fin span stands in for them.
+    /// fin flexibility, leaks), and the small fin stands in for them.
     pub fin_span: f64,
     /// Lighthill's added-mass coefficient beta of the tail sections \[1\],
     /// m = (pi/4) rho s^2 beta. Default 1.0 (Lighthill 1970).
