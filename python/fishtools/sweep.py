@@ -301,10 +301,13 @@ def plot_heatmap(rows: list[dict], path: Path) -> None:
         z = np.full((len(lams), len(fs)), np.nan)
         for r in sub:
             z[lams.index(r["wavelength"]), fs.index(r["tbf"])] = 100 * r["speed"]
-        mesh = ax.pcolormesh(fs, lams, z, shading="nearest", cmap="viridis")
+        # One row per wavelength, equally tall whatever their spacing.
+        rows_y = np.arange(len(lams))
+        mesh = ax.pcolormesh(fs, rows_y, z, shading="nearest", cmap="viridis")
         fig.colorbar(mesh, ax=ax, label="steady speed [cm/s]")
         for (vv, lam), p in peaks(sub).items():
-            ax.plot(p["tbf"], lam, "wv", mec="k")
+            ax.plot(p["tbf"], lams.index(lam), "wv", mec="k")
+        ax.set_yticks(rows_y, [f"{lam:g}" for lam in lams])
         ax.set_xlabel("tail-beat frequency [Hz]")
         ax.set_ylabel("wavelength [m]")
         ax.set_title(f"servo_voltage {v:g} V (v: fastest TBF per wavelength)")
