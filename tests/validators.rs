@@ -446,11 +446,16 @@ fn rust_fmi_importer_loads_and_steps_it() {
         cs.do_step(k as f64 * h, h, true).expect("doStep");
     }
     let mut out = [0.0; 3];
-    cs.get_real(&[vr("x"), vr("speed"), vr("tbf")], &mut out).expect("get");
+    cs.get_real(&[vr("x"), vr("speed"), vr("tbf")], &mut out)
+        .expect("get");
     // After 5 s from rest at 1.2 Hz the fish has swum forward: the speed
     // rises toward its steady ~0.19 m/s (docs/MODEL.md) with a time constant
     // of a few seconds, so x lies between 0.1 m and 5 s at the steady speed.
-    assert!(out[0] > 0.1 && out[0] < 5.0 * 0.25, "x = {} m after 5 s", out[0]);
+    assert!(
+        out[0] > 0.1 && out[0] < 5.0 * 0.25,
+        "x = {} m after 5 s",
+        out[0]
+    );
     assert!(out[1] > 0.05 && out[1] < 0.3, "speed = {} m/s", out[1]);
     assert_eq!(out[2], 1.2);
     cs.terminate().expect("terminate");
