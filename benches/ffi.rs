@@ -1,0 +1,256 @@
+//! fish.fmu through its C ABI, called as an importer calls it (issue 5,
+//! benchmark 2; figures in BENCHMARKS.md): `fmi2Instantiate` with a logger,
+//! `fmi2SetupExperiment`, `fmi2EnterInitializationMode`,
+//! `fmi2ExitInitializationMode`, then a loop of `fmi2DoStep` at the default
+//! inputs and parameters.
+//!
+//! The exports are called in-process (`fish::exports::fmi2*`, the very
+//! functions libfish.so exports), so the figures exclude the dynamic
+//! loader's one-time cost but include every per-call cost of the ABI.
+//!
+//! Reports, as medians over repetitions:
+//! - the real-time factor (simulated time / wall time) with 1 ms and 10 ms
+//!   communication steps, for 1, 10 and 1000 instances stepped in turn;
+//! - the same per CPU second of the measuring thread (from
+//!   /proc/thread-self/schedstat), which a shared, loaded machine disturbs
+//!   less than wall time;
+//! - the speed-up of 2 threads (one instance each, no shared state) against
+//!   1 thread doing the same work.
+//!
+//! Run: `cargo bench --bench ffi`.
+
+#![cfg(all(
+    target_os = "linux",
+    any(target_arch = "x86_64", target_arch = "aarch64")
+))]
+
+use std::ffi::{CString, c_char, c_void};
+use std::ptr;
+use std::time::{Duration, Instant};
+
+use fish::exports::*;
+use fish::fmi::guid::guid;
+use fmi_sys::fmi2::*;
+
+const OK: fmi2Status = fmi2Status_fmi2OK;
+
+/// The importer's logger; it ignores every message (logging is off). It has
+/// the 5 fixed arguments and the one `char *` of the layer's "%s" format:
+/// on the x86-64 System V and AArch64 Linux conventions a variadic call with
+/// these arguments reaches it unchanged (as in tests/ffi.rs).
+unsafe extern "C" fn logger(
+    _env: fmi2ComponentEnvironment,
+    _instance_name: fmi2String,
+    _status: fmi2Status,
+    _category: fmi2String,
+    _format: fmi2String,
+    _arg: *const c_char,
+) {
+}
+
+type SixArgLogger = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    *const c_char,
+);
+
+fn callbacks() -> fmi2CallbackFunctions {
+    // SAFETY: see `logger`: on the targets this file is built for, a variadic
+    // call passing five fixed arguments and one pointer reaches a
+    // six-argument function with the same arguments.
+    let logger = unsafe {
+        std::mem::transmute::<
+            SixArgLogger,
+            unsafe extern "C" fn(
+                fmi2ComponentEnvironment,
+                fmi2String,
+                fmi2Status,
+                fmi2String,
+                fmi2String,
+                ...
+            ),
+        >(logger)
+    };
+    fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: ptr::null_mut::<c_void>(),
+    }
+}
+
+/// One initialized fish instance at time 0.
+struct Fmu {
+    c: fmi2Component,
+    t: f64,
+}
+
+impl Fmu {
+    fn new(name: &str) -> Fmu {
+        let cb = callbacks();
+        let name = CString::new(name).expect("no NUL in the name");
+        let g = CString::new(guid(&fish::slave::MODEL_INFO)).expect("no NUL in the GUID");
+        // SAFETY: valid NUL-terminated strings and callbacks; the layer copies
+        // what it keeps.
+        let c = unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                g.as_ptr(),
+                ptr::null(),
+                &cb,
+                fmi2False as fmi2Boolean,
+                fmi2False as fmi2Boolean,
+            )
+        };
+        assert!(!c.is_null(), "fmi2Instantiate failed");
+        // SAFETY: a live instance, in the call sequence of the standard.
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(fmi2EnterInitializationMode(c), OK);
+            assert_eq!(fmi2ExitInitializationMode(c), OK);
+        }
+        Fmu { c, t: 0.0 }
+    }
+
+    fn step(&mut self, h: f64) {
+        // SAFETY: a live, initialized instance.
+        let s = unsafe { fmi2DoStep(self.c, self.t, h, fmi2True as fmi2Boolean) };
+        assert_eq!(s, OK, "fmi2DoStep at t = {}", self.t);
+        self.t += h;
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        // SAFETY: a live instance, freed once.
+        unsafe { fmi2FreeInstance(self.c) }
+    }
+}
+
+/// CPU time of the calling thread so far, from the first field of
+/// /proc/thread-self/schedstat (nanoseconds on a CPU); None where absent.
+fn thread_cpu() -> Option<Duration> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: u64 = s.split_whitespace().next()?.parse().ok()?;
+    Some(Duration::from_nanos(ns))
+}
+
+/// Wall and thread-CPU time of `steps` rounds of one `fmi2DoStep` of `h` on
+/// every instance.
+fn run(fmus: &mut [Fmu], h: f64, steps: usize) -> (Duration, Option<Duration>) {
+    let cpu0 = thread_cpu();
+    let t0 = Instant::now();
+    for _ in 0..steps {
+        for f in fmus.iter_mut() {
+            f.step(h);
+        }
+    }
+    let wall = t0.elapsed();
+    let cpu = cpu0.and_then(|c0| thread_cpu().map(|c1| c1.saturating_sub(c0)));
+    (wall, cpu)
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let m = v.len() / 2;
+    if v.len() % 2 == 1 {
+        v[m]
+    } else {
+        0.5 * (v[m - 1] + v[m])
+    }
+}
+
+/// Real-time factors (wall, CPU) of `instances` instances stepped in turn,
+/// medians over `reps` runs of `steps` steps of `h` each (after one warm-up
+/// run of the same length on the same instances).
+fn real_time_factor(instances: usize, h: f64, steps: usize, reps: usize) -> (f64, f64) {
+    let mut fmus: Vec<Fmu> = (0..instances)
+        .map(|k| Fmu::new(&format!("fish{k}")))
+        .collect();
+    run(&mut fmus, h, steps);
+    let simulated = instances as f64 * steps as f64 * h;
+    let mut wall = Vec::new();
+    let mut cpu = Vec::new();
+    for _ in 0..reps {
+        let (w, c) = run(&mut fmus, h, steps);
+        wall.push(simulated / w.as_secs_f64());
+        cpu.push(c.map_or(f64::NAN, |c| simulated / c.as_secs_f64()));
+    }
+    (median(wall), median(cpu))
+}
+
+/// Wall time of `threads` threads each stepping its own instance `steps`
+/// times by `h` (instances created and warmed up on their thread, timed
+/// from a common start).
+fn threaded(threads: usize, h: f64, steps: usize) -> Duration {
+    let barrier = std::sync::Barrier::new(threads + 1);
+    std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads)
+            .map(|k| {
+                let barrier = &barrier;
+                s.spawn(move || {
+                    let mut f = [Fmu::new(&format!("thread{k}"))];
+                    run(&mut f, h, steps / 10);
+                    barrier.wait();
+                    run(&mut f, h, steps);
+                })
+            })
+            .collect();
+        barrier.wait();
+        let t0 = Instant::now();
+        for handle in handles {
+            handle.join().expect("a bench thread");
+        }
+        t0.elapsed()
+    })
+}
+
+fn main() {
+    // `cargo bench` passes "--bench"; `cargo test --benches` does not: then
+    // run a short smoke pass so that tests stay fast.
+    let full = std::env::args().any(|a| a == "--bench");
+    let scale = if full { 1 } else { 20 };
+    println!("fish.fmu through the C ABI, default inputs and parameters");
+    println!("instances  step   steps/inst  RTF(wall)  RTF(thread CPU)  [medians]");
+    let cases: [(usize, f64, usize, usize); 6] = [
+        (1, 0.001, 2000, 7),
+        (1, 0.01, 200, 7),
+        (10, 0.001, 200, 5),
+        (10, 0.01, 20, 5),
+        (1000, 0.001, 5, 3),
+        (1000, 0.01, 2, 3),
+    ];
+    for (instances, h, steps, reps) in cases {
+        let steps = (steps / scale).max(1);
+        let (wall, cpu) = real_time_factor(instances, h, steps, reps);
+        println!(
+            "{instances:>9}  {:>3} ms  {steps:>10}  {wall:>9.1}  {cpu:>15.1}",
+            h * 1e3
+        );
+    }
+    let steps = 300 / scale;
+    let reps = 5;
+    let mut speedups = Vec::new();
+    let mut one = Vec::new();
+    let mut two = Vec::new();
+    for _ in 0..reps {
+        let t1 = threaded(1, 0.01, steps).as_secs_f64();
+        let t2 = threaded(2, 0.01, steps).as_secs_f64();
+        one.push(t1);
+        two.push(t2);
+        // Two threads do twice the work of one.
+        speedups.push(2.0 * t1 / t2);
+    }
+    println!(
+        "threads: 1 x {steps} steps of 10 ms in {:.3} s, 2 x {steps} in {:.3} s; \
+         speed-up {:.2} (median of {reps})",
+        median(one),
+        median(two),
+        median(speedups)
+    );
+}

@@ -1,0 +1,99 @@
+//! The model alone, without the FMI layer (issue 5, benchmark 1; figures in
+//! BENCHMARKS.md).
+//!
+//! Every fish is first swum for [`SETTLE`] seconds at the default inputs, so
+//! that the tail beats on its periodic steady state, and then advanced
+//! again and again from where it is (the cost of a step does not depend on
+//! how far the fish has swum).
+//!
+//! - `internal_step`: `Fish::advance` by exactly one internal step
+//!   (`Params::internal_step` = 1 ms): 4 RK4 derivative evaluations plus the
+//!   one evaluation that refreshes the outputs at the end of an advance.
+//! - `advance_10ms`: `Fish::advance` by 10 ms: 10 internal steps, 41
+//!   evaluations.
+//! - `evaluation`: `Fish::refresh_outputs`, one derivative evaluation with
+//!   the outputs recorded (the unit the floor in BENCHMARKS.md counts).
+//!
+//! each for the paper's fish and for uniform tails of n = 2, 4, 8, 16, 32
+//! links (`Link::uniform_tail`), so that the growth with n is visible.
+//!
+//! Run: `cargo bench --bench model -- --warm-up-time 1 --measurement-time 3`.
+
+use std::hint::black_box;
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use fish::model::tail::Link;
+use fish::model::{Fish, Inputs, Params};
+
+/// Simulated time swum before measuring [s]: two tail beats at 1 Hz.
+const SETTLE: f64 = 2.0;
+
+/// The tail lengths measured.
+const LINKS: [usize; 5] = [2, 4, 8, 16, 32];
+
+/// A fish on its steady swimming cycle.
+fn settled(fish: Result<Fish, fish::model::ModelError>) -> Fish {
+    let mut fish = fish.expect("the default fish builds");
+    fish.advance(&Inputs::DEFAULT, SETTLE)
+        .expect("the default fish swims");
+    fish
+}
+
+fn paper_fish() -> Fish {
+    settled(Fish::new(Params::DEFAULT))
+}
+
+fn uniform_fish(n: usize) -> Fish {
+    settled(Fish::with_links(
+        Params::DEFAULT,
+        &Link::uniform_tail(&Params::DEFAULT, n),
+    ))
+}
+
+fn advance(fish: &mut Fish, h: f64) {
+    fish.advance(black_box(&Inputs::DEFAULT), black_box(h))
+        .expect("a steady fish keeps swimming");
+}
+
+fn defaults(c: &mut Criterion) {
+    let dt = Params::DEFAULT.internal_step;
+    let mut g = c.benchmark_group("paper_fish");
+    let mut fish = paper_fish();
+    g.bench_function("internal_step", |b| b.iter(|| advance(&mut fish, dt)));
+    let mut fish = paper_fish();
+    g.bench_function("advance_10ms", |b| b.iter(|| advance(&mut fish, 0.01)));
+    let mut fish = paper_fish();
+    g.bench_function("evaluation", |b| {
+        b.iter(|| {
+            fish.refresh_outputs(black_box(&Inputs::DEFAULT))
+                .expect("outputs of a steady fish")
+        })
+    });
+    g.finish();
+}
+
+fn links(c: &mut Criterion) {
+    let dt = Params::DEFAULT.internal_step;
+    let mut g = c.benchmark_group("uniform_tail");
+    for n in LINKS {
+        let mut fish = uniform_fish(n);
+        g.bench_with_input(BenchmarkId::new("internal_step", n), &n, |b, _| {
+            b.iter(|| advance(&mut fish, dt))
+        });
+        let mut fish = uniform_fish(n);
+        g.bench_with_input(BenchmarkId::new("advance_10ms", n), &n, |b, _| {
+            b.iter(|| advance(&mut fish, 0.01))
+        });
+        let mut fish = uniform_fish(n);
+        g.bench_with_input(BenchmarkId::new("evaluation", n), &n, |b, _| {
+            b.iter(|| {
+                fish.refresh_outputs(black_box(&Inputs::DEFAULT))
+                    .expect("outputs of a steady fish")
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, defaults, links);
+criterion_main!(benches);
