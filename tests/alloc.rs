@@ -214,7 +214,7 @@ fn do_step_allocates_nothing_after_warm_up() {
     let c = instantiate_and_init(&name, &g, &cb);
     let h = 0.01;
     let mut t = 0.0;
-    let mut step = |t: &mut f64| {
+    let step = |t: &mut f64| {
         // SAFETY: a live, initialized instance.
         let s = unsafe { fmi2DoStep(c, *t, h, fmi2True as fmi2Boolean) };
         assert_eq!(s, OK);
@@ -255,7 +255,7 @@ fn do_step_allocations_do_not_grow() {
     let c = instantiate_and_init(&name, &g, &cb);
     let h = 0.01;
     let mut t = 0.0;
-    let mut step = |t: &mut f64| {
+    let step = |t: &mut f64| {
         // SAFETY: a live, initialized instance.
         let s = unsafe { fmi2DoStep(c, *t, h, fmi2True as fmi2Boolean) };
         assert_eq!(s, OK);
