@@ -1,0 +1,127 @@
+//! Helpers shared by the physics test files (`tests/physics_*.rs`): running
+//! the fish, sampling its outputs, cycle means and a plain DFT.
+//!
+//! Each test binary uses only some of them.
+#![allow(dead_code)]
+
+use fish::model::{Fish, Inputs, Outputs, Params};
+
+/// State layout of the default two-link fish:
+/// y = [eta(6), nu(6), theta(n), dtheta(n), phase].
+pub const X: usize = 0;
+pub const Y: usize = 1;
+pub const Z: usize = 2;
+pub const ROLL: usize = 3;
+pub const PITCH: usize = 4;
+pub const YAW: usize = 5;
+
+/// Index of the wave phase phi in the state of a fish with `n` links.
+pub fn phase_index(n: usize) -> usize {
+    12 + 2 * n
+}
+
+/// A fish at rest at the origin with these parameters.
+pub fn fish(params: Params) -> Fish {
+    Fish::new(params).expect("the test's parameters are valid")
+}
+
+/// Advances `fish` by `duration` with constant `inputs` in steps of `dt`
+/// (`dt` should divide `duration`), returning the outputs after each step.
+pub fn sample(fish: &mut Fish, inputs: &Inputs, duration: f64, dt: f64) -> Vec<Outputs> {
+    let steps = (duration / dt).round() as usize;
+    let mut out = Vec::with_capacity(steps);
+    for _ in 0..steps {
+        fish.advance(inputs, dt).expect("the run stays finite");
+        out.push(fish.outputs().clone());
+    }
+    out
+}
+
+/// Arithmetic mean.
+pub fn mean(xs: impl IntoIterator<Item = f64>) -> f64 {
+    let (sum, n) = xs
+        .into_iter()
+        .fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
+    sum / n as f64
+}
+
+/// Largest absolute value.
+pub fn max_abs(xs: impl IntoIterator<Item = f64>) -> f64 {
+    xs.into_iter().fold(0.0, |m, x| m.max(x.abs()))
+}
+
+/// Samples per tail-beat cycle used by the cycle averages.
+pub const PER_CYCLE: usize = 200;
+
+/// Mean speed over ground of a fish swimming with `inputs` (and `params`),
+/// averaged over whole cycles: `settle` seconds from rest, then at least
+/// `average` seconds rounded up to whole cycles, sampled `PER_CYCLE` times
+/// per cycle (the rectangle rule on whole periods of a periodic signal is
+/// spectrally accurate).
+pub fn steady_speed(params: Params, inputs: &Inputs, settle: f64, average: f64) -> f64 {
+    let mut f = fish(params);
+    f.advance(inputs, settle)
+        .expect("settling run stays finite");
+    let cycles = (average * inputs.tbf).ceil().max(1.0);
+    let steps = PER_CYCLE * cycles as usize;
+    let dt = cycles / inputs.tbf / steps as f64;
+    let mut sum = 0.0;
+    for _ in 0..steps {
+        f.advance(inputs, dt).expect("the run stays finite");
+        sum += f.outputs().speed;
+    }
+    sum / steps as f64
+}
+
+/// Magnitude of the discrete Fourier transform of `x` (sampled every `dt`)
+/// at frequency `freq` [Hz], with the mean removed:
+/// |sum_k (x_k - mean) exp(-2 pi i freq k dt)| / N.
+pub fn dft_magnitude(x: &[f64], dt: f64, freq: f64) -> f64 {
+    let m = mean(x.iter().copied());
+    let (mut re, mut im) = (0.0, 0.0);
+    for (k, &v) in x.iter().enumerate() {
+        let arg = -2.0 * std::f64::consts::PI * freq * k as f64 * dt;
+        re += (v - m) * arg.cos();
+        im += (v - m) * arg.sin();
+    }
+    re.hypot(im) / x.len() as f64
+}
+
+/// Removes the least-squares straight line from `x` (a slow drift of yaw
+/// while the fish turns would otherwise leak into every DFT bin).
+pub fn detrend(x: &[f64]) -> Vec<f64> {
+    let n = x.len() as f64;
+    let tm = (n - 1.0) / 2.0;
+    let xm = mean(x.iter().copied());
+    let (mut sxy, mut sxx) = (0.0, 0.0);
+    for (k, &v) in x.iter().enumerate() {
+        let t = k as f64 - tm;
+        sxy += t * (v - xm);
+        sxx += t * t;
+    }
+    let slope = sxy / sxx;
+    x.iter()
+        .enumerate()
+        .map(|(k, &v)| v - xm - slope * (k as f64 - tm))
+        .collect()
+}
+
+/// max_i |a_i - b_i| over the first `len` components.
+pub fn max_diff(a: &[f64], b: &[f64], len: usize) -> f64 {
+    a[..len]
+        .iter()
+        .zip(&b[..len])
+        .fold(0.0, |m, (x, y)| m.max((x - y).abs()))
+}
+
+/// Whether the tests run in a debug build, where the model is 30 to 100
+/// times slower than in release.
+pub const DEBUG: bool = cfg!(debug_assertions);
+
+/// `release` seconds of model time in release builds, `debug` in debug
+/// builds: the tests that use it hold for any duration, and the shorter
+/// debug runs keep `cargo test` fast (`cargo test --release` runs them in
+/// full).
+pub fn model_time(release: f64, debug: f64) -> f64 {
+    if DEBUG { debug } else { release }
+}
