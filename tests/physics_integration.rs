@@ -82,8 +82,6 @@ fn splits_on_the_grid_give_bitwise_the_same_state() {
 }
 
 #[test]
-#[ignore = "model finding: 10 x 0.1 s and 1000 x 1 ms (master-accumulated times) differ from \
-            1 x 1 s by ~5e-15 (not bitwise); the integrator does not snap step ends to the grid"]
 fn accumulated_master_steps_give_bitwise_the_same_state() {
     // Brief: 1 x 1 s, 10 x 0.1 s and 1000 x 1 ms give bitwise the same
     // state at a 1 ms grid. A master that accumulates t += 0.1 reaches

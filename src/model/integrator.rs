@@ -203,10 +203,22 @@ impl Rk4 {
         // At most ceil(h / dt) + 1 grid points lie in (t, t_end); the cap
         // only guards against grids too fine to be resolved in f64.
         let max_steps = ((t_end - t) / dt).ceil() as u64 + 2;
-        let mut t_cur = t;
+        // A call that starts or ends within tol of a grid point steps from
+        // or to the grid point itself, so that a master's accumulated times
+        // (0.1 + 0.2 = 0.30000000000000004) take bitwise the same steps as
+        // one long call; the returned time is still exactly t + h.
+        let mut t_cur = if k > i64::MIN && (grid(k - 1) - t).abs() <= tol {
+            grid(k - 1)
+        } else {
+            t
+        };
+        let mut landing = t_end;
         for _ in 0..max_steps {
             let g = grid(k);
             if g.is_nan() || g >= t_end - tol {
+                if (g - t_end).abs() <= tol {
+                    landing = g;
+                }
                 break;
             }
             if g > t_cur {
@@ -215,8 +227,8 @@ impl Rk4 {
             }
             k = k.saturating_add(1);
         }
-        if t_end > t_cur {
-            self.step(sys, t_cur, y, t_end - t_cur)?;
+        if landing > t_cur {
+            self.step(sys, t_cur, y, landing - t_cur)?;
         }
         Ok(())
     }
