@@ -487,7 +487,6 @@ impl Fish {
     /// The mass matrix M(theta) of the current configuration (for tests of
     /// its symmetry and definiteness).
     pub fn mass_matrix(&mut self, inputs: &Inputs) -> Result<DMatrix<f64>, ModelError> {
-        let mut dy = vec![0.0; self.state.len()];
         let mut sys = Dynamics {
             body: &self.body,
             ws: &mut self.ws,
@@ -497,7 +496,6 @@ impl Fish {
             record: None,
         };
         sys.assemble(self.time, &self.state)?;
-        let _ = &mut dy;
         Ok(sys.ws.mass.clone())
     }
 
@@ -568,9 +566,8 @@ impl Fish {
 
     /// Recomputes the outputs at the current state for `inputs`.
     pub fn refresh_outputs(&mut self, inputs: &Inputs) -> Result<(), ModelError> {
-        let mut dy = std::mem::take(&mut self.outputs.joints);
         let mut record = Outputs {
-            joints: std::mem::take(&mut dy),
+            joints: std::mem::take(&mut self.outputs.joints),
             ..Outputs::default()
         };
         let mut scratch = vec![0.0; self.state.len()];
@@ -948,15 +945,8 @@ impl Dynamics<'_> {
             let nn = k.n;
             let w_n = nn.dot(&v_rel);
             let omega_z = omega_i.z;
-            let momentum = nn * (am.mu0 * w_n + am.mu1 * omega_z);
-            let n_dot = omega_i.cross(&nn);
-            let dw_bias = nn.dot(&a_bias) + n_dot.dot(&v_rel);
-            let domega_bias = z.dot(&alpha_bias);
-            let f_added = nn * (am.mu0 * dw_bias + am.mu1 * domega_bias)
-                + n_dot * (am.mu0 * w_n + am.mu1 * omega_z);
-            let t_added = z * (am.mu1 * dw_bias + am.mu2 * domega_bias)
-                + w0.cross(&z) * (am.mu1 * w_n + am.mu2 * omega_z)
-                + v_rel.cross(&momentum);
+            let (f_added, t_added) =
+                am.momentum_rate(&nn, &omega_i, &w0, &v_rel, &a_bias, &alpha_bias);
             let mut lambda = lambda_rigid;
             let nz = nn * z.transpose();
             let blocks = [
@@ -1207,17 +1197,7 @@ fn record_outputs(
             a_p += z.cross(&d) * ws.udot[NH + j];
         }
         let alpha_i = alpha0 + z * omega_dot_rel + w0.cross(&(z * k.omega_rel));
-        let nn = k.n;
-        let w_n = nn.dot(&v_rel);
-        let omega_z = omega_i.z;
-        let n_dot = omega_i.cross(&nn);
-        let dw = nn.dot(&a_p) + n_dot.dot(&v_rel);
-        let domega = z.dot(&alpha_i);
-        let momentum = nn * (am.mu0 * w_n + am.mu1 * omega_z);
-        let dp = nn * (am.mu0 * dw + am.mu1 * domega) + n_dot * (am.mu0 * w_n + am.mu1 * omega_z);
-        let dh = z * (am.mu1 * dw + am.mu2 * domega)
-            + w0.cross(&z) * (am.mu1 * w_n + am.mu2 * omega_z)
-            + v_rel.cross(&momentum);
+        let (dp, dh) = am.momentum_rate(&k.n, &omega_i, &w0, &v_rel, &a_p, &alpha_i);
         let f = -dp;
         let m_co = k.p.cross(&f) - dh;
         rec.reactive += Vector6::new(f.x, f.y, f.z, m_co.x, m_co.y, m_co.z);

@@ -82,6 +82,41 @@ impl LinkAddedMass {
     }
 }
 
+impl LinkAddedMass {
+    /// Rate of change of the water's momentum P = n (mu0 w0 + mu1 Omega) and
+    /// of its moment H = z (mu1 w0 + mu2 Omega) about the link's joint
+    /// (Kirchhoff's equations per link, inertial derivatives, head-frame
+    /// components). `n` is the link's normal, `omega` its angular velocity,
+    /// `omega_head` the head's, `v_rel` the joint's velocity relative to the
+    /// water and `a`, `alpha` the joint's acceleration and the link's angular
+    /// acceleration (the bias parts alone give the velocity-product terms).
+    /// Returns (dP/dt, dH/dt + v_rel x P); the water's reaction is minus both.
+    #[allow(clippy::too_many_arguments)]
+    pub fn momentum_rate(
+        &self,
+        n: &Vector3<f64>,
+        omega: &Vector3<f64>,
+        omega_head: &Vector3<f64>,
+        v_rel: &Vector3<f64>,
+        a: &Vector3<f64>,
+        alpha: &Vector3<f64>,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let z = Vector3::z();
+        let w_n = n.dot(v_rel);
+        let omega_z = omega.z;
+        let momentum = n * (self.mu0 * w_n + self.mu1 * omega_z);
+        let n_dot = omega.cross(n);
+        let dw = n.dot(a) + n_dot.dot(v_rel);
+        let domega = z.dot(alpha);
+        let dp =
+            n * (self.mu0 * dw + self.mu1 * domega) + n_dot * (self.mu0 * w_n + self.mu1 * omega_z);
+        let dh = z * (self.mu1 * dw + self.mu2 * domega)
+            + omega_head.cross(&z) * (self.mu1 * w_n + self.mu2 * omega_z)
+            + v_rel.cross(&momentum);
+        (dp, dh)
+    }
+}
+
 /// Gauss-Legendre nodes and weights on \[-1, 1\], 3 points (exact to degree 5).
 const GAUSS3: [(f64, f64); 3] = [
     (-0.774_596_669_241_483_4, 5.0 / 9.0),
