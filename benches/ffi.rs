@@ -186,8 +186,11 @@ fn real_time_factor(instances: usize, h: f64, steps: usize, reps: usize) -> (f64
 
 /// Wall time of `threads` threads each stepping its own instance `steps`
 /// times by `h` (instances created and warmed up on their thread, timed
-/// from a common start).
-fn threaded(threads: usize, h: f64, steps: usize) -> Duration {
+/// from a common start), and the sum of the threads' CPU times over the
+/// timed part (None where /proc/thread-self/schedstat is absent). CPU sum /
+/// wall is the parallelism the scheduler actually gave: near 2 with two
+/// free cores, near 1 when another process holds one core.
+fn threaded(threads: usize, h: f64, steps: usize) -> (Duration, Option<Duration>) {
     let barrier = std::sync::Barrier::new(threads + 1);
     std::thread::scope(|s| {
         let handles: Vec<_> = (0..threads)
@@ -197,16 +200,18 @@ fn threaded(threads: usize, h: f64, steps: usize) -> Duration {
                     let mut f = [Fmu::new(&format!("thread{k}"))];
                     run(&mut f, h, steps / 10);
                     barrier.wait();
-                    run(&mut f, h, steps);
+                    run(&mut f, h, steps).1
                 })
             })
             .collect();
         barrier.wait();
         let t0 = Instant::now();
+        let mut cpu = Some(Duration::ZERO);
         for handle in handles {
-            handle.join().expect("a bench thread");
+            let c = handle.join().expect("a bench thread");
+            cpu = cpu.and_then(|a| c.map(|c| a + c));
         }
-        t0.elapsed()
+        (t0.elapsed(), cpu)
     })
 }
 
@@ -233,24 +238,31 @@ fn main() {
             h * 1e3
         );
     }
-    let steps = 300 / scale;
-    let reps = 5;
+    // 1500 steps of 10 ms: about 0.3 s per run on an idle core, long
+    // against scheduler and thread start-up jitter (300 steps, 65 ms, was
+    // too short to be meaningful).
+    let steps = 1500 / scale;
+    let reps = 7;
     let mut speedups = Vec::new();
     let mut one = Vec::new();
     let mut two = Vec::new();
+    let mut parallelism = Vec::new();
     for _ in 0..reps {
-        let t1 = threaded(1, 0.01, steps).as_secs_f64();
-        let t2 = threaded(2, 0.01, steps).as_secs_f64();
+        let (t1, _) = threaded(1, 0.01, steps);
+        let (t2, c2) = threaded(2, 0.01, steps);
+        let (t1, t2) = (t1.as_secs_f64(), t2.as_secs_f64());
         one.push(t1);
         two.push(t2);
         // Two threads do twice the work of one.
         speedups.push(2.0 * t1 / t2);
+        parallelism.push(c2.map_or(f64::NAN, |c| c.as_secs_f64() / t2));
     }
     println!(
         "threads: 1 x {steps} steps of 10 ms in {:.3} s, 2 x {steps} in {:.3} s; \
-         speed-up {:.2} (median of {reps})",
+         speed-up {:.2}; CPU/wall of the 2-thread run {:.2} (medians of {reps})",
         median(one),
         median(two),
-        median(speedups)
+        median(speedups),
+        median(parallelism)
     );
 }

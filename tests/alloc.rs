@@ -204,15 +204,11 @@ fn strings() -> (CString, CString) {
 /// dtheta(n), phase] for the paper's n = 2 links (src/model/fish.rs).
 const STATE_LEN: usize = 12 + 2 * 2 + 1;
 
-#[test]
-#[ignore = "fmi2DoStep allocates: measured 83 allocations (about 63 kB, mostly \
-            768-byte blocks) per 10 ms step, i.e. about 2 per derivative evaluation \
-            plus 1 per step, in src/model (see BENCHMARKS.md)"]
-fn do_step_allocates_nothing_after_warm_up() {
+/// `fmi2DoStep` of `h` seconds after 10 warm-up steps, 100 steps counted.
+fn do_step_heap(h: f64) -> Heap {
     let (name, g) = strings();
     let cb = callbacks();
     let c = instantiate_and_init(&name, &g, &cb);
-    let h = 0.01;
     let mut t = 0.0;
     let step = |t: &mut f64| {
         // SAFETY: a live, initialized instance.
@@ -223,31 +219,44 @@ fn do_step_allocates_nothing_after_warm_up() {
     for _ in 0..10 {
         step(&mut t);
     }
-    const STEPS: usize = 100;
     let ((), heap) = counting(|| {
         for _ in 0..STEPS {
             step(&mut t);
         }
     });
-    println!(
-        "fmi2DoStep: {} allocations, {} bytes over {STEPS} steps (first sizes {:?})",
-        heap.allocs, heap.allocated, heap.sizes
-    );
     // SAFETY: a live instance, freed once.
     unsafe { fmi2FreeInstance(c) };
-    assert_eq!(
-        heap.allocs,
-        0,
-        "fmi2DoStep allocated {} times in {STEPS} steps ({:.2} per step; sizes {:?})",
-        heap.allocs,
-        heap.allocs as f64 / STEPS as f64,
-        heap.sizes
-    );
+    heap
 }
 
-/// The steps of the ignored test above, without the zero assertion: the
-/// allocations per step must not grow with the number of steps (no leak,
-/// no growing buffer), which is what the zero test, once it passes, implies.
+/// Steps counted by [`do_step_heap`].
+const STEPS: usize = 100;
+
+#[test]
+fn do_step_allocates_nothing_after_warm_up() {
+    // 10 ms (10 internal steps) and 1 ms (one internal step) communication
+    // steps: the model's scratch, the integrator's stages and the layer's
+    // buffers are all allocated at instantiation.
+    for h in [0.01, 0.001] {
+        let heap = do_step_heap(h);
+        println!(
+            "fmi2DoStep of {h} s: {} allocations, {} bytes over {STEPS} steps (first sizes {:?})",
+            heap.allocs, heap.allocated, heap.sizes
+        );
+        assert_eq!(
+            heap.allocs,
+            0,
+            "fmi2DoStep of {h} s allocated {} times in {STEPS} steps ({:.2} per step; sizes {:?})",
+            heap.allocs,
+            heap.allocs as f64 / STEPS as f64,
+            heap.sizes
+        );
+    }
+}
+
+/// Without the zero assertion: the allocations per step must not grow with
+/// the number of steps (no leak, no growing buffer); kept so that a
+/// regression of the zero test above still says whether it leaks.
 #[test]
 fn do_step_allocations_do_not_grow() {
     let (name, g) = strings();

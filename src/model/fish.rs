@@ -277,8 +277,8 @@ struct Workspace {
     /// Rows of M and rhs of the prescribed coordinates, before elimination.
     prescribed_mass: DMatrix<f64>,
     prescribed_rhs: DVector<f64>,
-    jac: DMatrix<f64>,
-    lambda_jac: DMatrix<f64>,
+    /// Column i of the head rows of M, Lambda^c_i s_i (see `assemble`).
+    joint_force: Vec<Vector6<f64>>,
     udot: DVector<f64>,
     links: Vec<LinkKinematics>,
     wave_refs: Vec<JointReference>,
@@ -287,6 +287,75 @@ struct Workspace {
     ddtheta_ref: Vec<f64>,
     theta_ref: Vec<f64>,
     servo: Vec<ServoState>,
+    /// The last successful evaluation, as a pure function of its arguments
+    /// (see [`Memo`]).
+    memo: Memo,
+    /// The last wave fit: phase phi and wave (c1, c2, A, k), bit patterns,
+    /// whose references are in `wave_refs`.
+    wave_key: Option<[u64; 5]>,
+}
+
+/// The last successful derivative evaluation: the inputs in effect and the
+/// state y (bit patterns), and f(y). The body is fixed for a [`Fish`] and
+/// the derivative depends on t only through the inputs, so an evaluation
+/// with the same inputs and y returns this dy bit for bit: the first RK4
+/// stage of a step repeats the output refresh that ended the previous
+/// advance.
+#[derive(Debug, Clone, PartialEq)]
+struct Memo {
+    valid: bool,
+    inputs: [u64; 6],
+    y: Vec<u64>,
+    dy: Vec<f64>,
+}
+
+impl Inputs {
+    /// The bit patterns of the fields (for exact comparisons: -0.0 and 0.0
+    /// differ, NaN never matches a finite key because a NaN evaluation is
+    /// never stored).
+    fn bits(&self) -> [u64; 6] {
+        [
+            self.tbf.to_bits(),
+            self.wavelength.to_bits(),
+            self.servo_voltage.to_bits(),
+            self.amplitude_scale.to_bits(),
+            self.tail_offset.to_bits(),
+            self.ballast.to_bits(),
+        ]
+    }
+}
+
+impl Memo {
+    fn new(len: usize) -> Self {
+        Memo {
+            valid: false,
+            inputs: [0; 6],
+            y: vec![0; len],
+            dy: vec![0.0; len],
+        }
+    }
+
+    /// dy if (inputs, y) is the stored evaluation's.
+    fn get(&self, inputs: &Inputs, y: &[f64]) -> Option<&[f64]> {
+        let hit = self.valid
+            && self.y.len() == y.len()
+            && self.inputs == inputs.bits()
+            && self.y.iter().zip(y).all(|(a, b)| *a == b.to_bits());
+        hit.then_some(self.dy.as_slice())
+    }
+
+    fn set(&mut self, inputs: &Inputs, y: &[f64], dy: &[f64]) {
+        if self.y.len() != y.len() || self.dy.len() != dy.len() {
+            self.valid = false;
+            return;
+        }
+        self.inputs = inputs.bits();
+        for (a, b) in self.y.iter_mut().zip(y) {
+            *a = b.to_bits();
+        }
+        self.dy.copy_from_slice(dy);
+        self.valid = true;
+    }
 }
 
 impl Workspace {
@@ -297,8 +366,7 @@ impl Workspace {
             rhs: DVector::zeros(dof),
             prescribed_mass: DMatrix::zeros(dof, dof),
             prescribed_rhs: DVector::zeros(dof),
-            jac: DMatrix::zeros(6, dof),
-            lambda_jac: DMatrix::zeros(6, dof),
+            joint_force: vec![Vector6::zeros(); n],
             udot: DVector::zeros(dof),
             links: vec![LinkKinematics::default(); n],
             wave_refs: vec![JointReference::default(); n],
@@ -307,6 +375,8 @@ impl Workspace {
             ddtheta_ref: vec![0.0; n],
             theta_ref: vec![0.0; n],
             servo: vec![ServoState::default(); n],
+            memo: Memo::new(Layout { n }.len()),
+            wave_key: None,
         }
     }
 }
@@ -347,6 +417,8 @@ pub struct Fish {
     rk4: Rk4,
     ws: Workspace,
     outputs: Outputs,
+    /// f(y) of the output refresh (discarded; kept to avoid an allocation).
+    refresh_dy: Vec<f64>,
 }
 
 impl Fish {
@@ -396,6 +468,7 @@ impl Fish {
                 joints: vec![JointOutput::default(); n],
                 ..Outputs::default()
             },
+            refresh_dy: vec![0.0; layout.len()],
         };
         fish.refresh_outputs(&Inputs::DEFAULT)?;
         Ok(fish)
@@ -570,7 +643,6 @@ impl Fish {
             joints: std::mem::take(&mut self.outputs.joints),
             ..Outputs::default()
         };
-        let mut scratch = vec![0.0; self.state.len()];
         let mut sys = Dynamics {
             body: &self.body,
             ws: &mut self.ws,
@@ -579,7 +651,8 @@ impl Fish {
             t0: self.time,
             record: Some(&mut record),
         };
-        let result = sys.derivative(self.time, &self.state, &mut scratch);
+        self.refresh_dy.resize(self.state.len(), 0.0);
+        let result = sys.derivative(self.time, &self.state, &mut self.refresh_dy);
         match result {
             Ok(()) => {
                 record.time = self.time;
@@ -767,7 +840,18 @@ fn joint_references(body: &Body, inputs: &Inputs, phase: f64, omega: f64, ws: &m
         amplitude: inputs.amplitude_scale,
         wavenumber: 2.0 * std::f64::consts::PI / inputs.wavelength,
     };
-    fit_joints(&wave, &body.lengths, phase, &mut ws.wave_refs);
+    // RK4's second and third stages share the phase: fit once.
+    let key = [
+        phase.to_bits(),
+        wave.c1.to_bits(),
+        wave.c2.to_bits(),
+        wave.amplitude.to_bits(),
+        wave.wavenumber.to_bits(),
+    ];
+    if ws.wave_key != Some(key) {
+        fit_joints(&wave, &body.lengths, phase, &mut ws.wave_refs);
+        ws.wave_key = Some(key);
+    }
     for (i, r) in ws.wave_refs.iter().enumerate() {
         let offset = if i == 0 {
             STEERING_SIGN * inputs.tail_offset
@@ -863,8 +947,8 @@ impl Dynamics<'_> {
         let m_head = body.head.mass + inputs.ballast;
         let m_rb = head::rigid_body_mass(m_head, &body.head.r_g, &body.head.inertia);
         let m_a = body.head.added_mass;
-        let c_rb = head::m2c(&m_rb, &nu) * nu;
-        let c_a = head::m2c(&m_a, &nu_r) * nu_r;
+        let c_rb = head::coriolis_force(&m_rb, &nu);
+        let c_a = head::coriolis_force(&m_a, &nu_r);
         let tau_d = drag::head_drag(&body.head.drag, &nu_r);
         let weight = m_head * p.gravity;
         let buoyancy = p.water_density * p.gravity * body.head.volume;
@@ -877,15 +961,8 @@ impl Dynamics<'_> {
             &body.head.r_b,
         );
 
-        ws.mass.fill(0.0);
-        ws.rhs.fill(0.0);
         let m_head_total = m_rb + m_a;
-        for r in 0..6 {
-            for c in 0..6 {
-                ws.mass[(r, c)] = m_head_total[(r, c)];
-            }
-            ws.rhs[r] = -c_rb[r] - c_a[r] + tau_d[r] - g[r];
-        }
+        let rhs_head = -c_rb - c_a + tau_d - g;
 
         let v0 = nu.fixed_rows::<3>(0).into_owned();
         let w0 = nu.fixed_rows::<3>(3).into_owned();
@@ -896,7 +973,13 @@ impl Dynamics<'_> {
         let mut tip = Vector3::zeros();
         let mut tip_velocity = Vector3::zeros();
 
-        for i in 0..n {
+        // Composite inertia and wrench of links i..n about the head origin O
+        // (tip to base): Lambda^c_i = sum_{k>=i} X_k^T Lambda_k X_k and
+        // W^c_i = sum_{k>=i} X_k^T (W_k - B_k), with X_k the motion
+        // transform from O to p_k (see `LinkKinematics` and the module doc).
+        let mut lambda_c = Matrix6::<f64>::zeros();
+        let mut wrench_c = Vector6::<f64>::zeros();
+        for i in (0..n).rev() {
             let k = ws.links[i];
             let link = body.tail.links[i];
             let am = body.tail.added_mass[i];
@@ -907,32 +990,10 @@ impl Dynamics<'_> {
             let a_bias = w0.cross(&v_p) + w0.cross(&k.p_dot) + k.p_ddot_bias;
             let alpha_bias = w0.cross(&(z * k.omega_rel));
 
-            // Jacobian J_i: [v_p; omega_i] = J_i u.
-            ws.jac.fill(0.0);
-            for d in 0..3 {
-                ws.jac[(d, d)] = 1.0;
-                ws.jac[(3 + d, 3 + d)] = 1.0;
-            }
-            let sp = kinematics::smtrx(&k.p);
-            for r in 0..3 {
-                for c in 0..3 {
-                    ws.jac[(r, 3 + c)] = -sp[(r, c)];
-                }
-            }
-            for j in 0..=i {
-                if j < i {
-                    let d = k.p - ws.links[j].p;
-                    ws.jac[(0, NH + j)] = -d.y;
-                    ws.jac[(1, NH + j)] = d.x;
-                }
-                ws.jac[(5, NH + j)] = 1.0;
-            }
-
             // Rigid link: uniform rod, centre c = (L/2) e from the joint.
             let cvec = k.e * (0.5 * link.length);
             let i_rod = (Matrix3::identity() - k.e * k.e.transpose())
                 * (link.mass * link.length * link.length / 12.0);
-            let lambda_rigid = head::rigid_body_mass(link.mass, &cvec, &i_rod);
             let sc = kinematics::smtrx(&cvec);
             let i_p = i_rod - sc * sc * link.mass;
             let f_rigid = (a_bias + alpha_bias.cross(&cvec) + omega_i.cross(&omega_i.cross(&cvec)))
@@ -947,22 +1008,6 @@ impl Dynamics<'_> {
             let omega_z = omega_i.z;
             let (f_added, t_added) =
                 am.momentum_rate(&nn, &omega_i, &w0, &v_rel, &a_bias, &alpha_bias);
-            let mut lambda = lambda_rigid;
-            let nz = nn * z.transpose();
-            let blocks = [
-                (nn * nn.transpose()) * am.mu0,
-                nz * am.mu1,
-                nz.transpose() * am.mu1,
-                (z * z.transpose()) * am.mu2,
-            ];
-            for r in 0..3 {
-                for c in 0..3 {
-                    lambda[(r, c)] += blocks[0][(r, c)];
-                    lambda[(r, 3 + c)] += blocks[1][(r, c)];
-                    lambda[(3 + r, c)] += blocks[2][(r, c)];
-                    lambda[(3 + r, 3 + c)] += blocks[3][(r, c)];
-                }
-            }
 
             // Cross-flow drag along the link (normal velocity w0 + s Omega_z).
             let (d0, slope) = body.tail.depth[i];
@@ -1001,25 +1046,69 @@ impl Dynamics<'_> {
                 reactive += Vector6::new(f_te.x, f_te.y, f_te.z, m_te.x, m_te.y, m_te.z);
             }
 
-            // Accumulate M += J^T Lambda J and rhs += J^T (W - B).
-            ws.lambda_jac.gemm(1.0, &lambda, &ws.jac, 0.0);
-            ws.mass.gemm_tr(1.0, &ws.jac, &ws.lambda_jac, 1.0);
-            let wrench = Vector6::new(
-                wrench_f.x - f_rigid.x - f_added.x,
-                wrench_f.y - f_rigid.y - f_added.y,
-                wrench_f.z - f_rigid.z - f_added.z,
-                wrench_m.x - t_rigid.x - t_added.x,
-                wrench_m.y - t_rigid.y - t_added.y,
-                wrench_m.z - t_rigid.z - t_added.z,
-            );
-            for c in 0..(NH + n) {
-                let mut acc = 0.0;
+            // Link i's inertia about O. Rigid: M_RB of the rod with its CG at
+            // p + c (Fossen eq. 3.44, parallel-axis theorem), equal to
+            // X^T Lambda_rigid X. Added: the spatial inertia
+            // [mu0 n n^T, mu1 n z^T; mu1 z n^T, mu2 z z^T] about p is
+            // mu0 a a^T + mu1 (a b^T + b a^T) + mu2 b b^T with a = [n; 0],
+            // b = [0; z]; X^T maps a to [n; p x n] and b to itself.
+            lambda_c += head::rigid_body_mass(link.mass, &(k.p + cvec), &i_rod);
+            let pxn = k.p.cross(&nn);
+            let a = [nn.x, nn.y, nn.z, pxn.x, pxn.y, pxn.z];
+            for c in 0..6 {
                 for r in 0..6 {
-                    acc += ws.jac[(r, c)] * wrench[r];
+                    lambda_c[(r, c)] += am.mu0 * a[r] * a[c];
                 }
-                ws.rhs[c] += acc;
+            }
+            for r in 0..6 {
+                lambda_c[(r, 5)] += am.mu1 * a[r];
+                lambda_c[(5, r)] += am.mu1 * a[r];
+            }
+            lambda_c[(5, 5)] += am.mu2;
+
+            // Link i's applied minus bias wrench, moment moved from p to O:
+            // X^T [f; m] = [f; m + p x f].
+            let f_i = wrench_f - f_rigid - f_added;
+            let m_i = wrench_m - t_rigid - t_added + k.p.cross(&f_i);
+            wrench_c += Vector6::new(f_i.x, f_i.y, f_i.z, m_i.x, m_i.y, m_i.z);
+
+            // Joint i's motion axis at O: s_i = [p_i x z; z] (a rotation
+            // about z through p_i), so that J_k u = X_k (nu + sum_{i<=k}
+            // s_i dtheta_i). Kane's sums then collapse to
+            // M_{h,i} = Lambda^c_i s_i, M_{ij} = s_i^T Lambda^c_j s_j (i <= j)
+            // and rhs_i = s_i^T W^c_i; column i of the head rows is kept
+            // in `joint_force[i]`.
+            let force =
+                lambda_c.column(0) * k.p.y - lambda_c.column(1) * k.p.x + lambda_c.column(5);
+            ws.joint_force[i] =
+                Vector6::new(force[0], force[1], force[2], force[3], force[4], force[5]);
+            ws.rhs[NH + i] = k.p.y * wrench_c[0] - k.p.x * wrench_c[1] + wrench_c[5];
+        }
+
+        // M and rhs: head block, head-joint blocks, joint-joint block.
+        let dof = NH + n;
+        let m_hh = m_head_total + lambda_c;
+        for c in 0..NH {
+            for r in 0..NH {
+                ws.mass[(r, c)] = m_hh[(r, c)];
+            }
+            ws.rhs[c] = rhs_head[c] + wrench_c[c];
+        }
+        for j in 0..n {
+            let f = ws.joint_force[j];
+            for r in 0..NH {
+                ws.mass[(r, NH + j)] = f[r];
+                ws.mass[(NH + j, r)] = f[r];
+            }
+            // s_i . F_j for i <= j.
+            for i in 0..=j {
+                let pi = ws.links[i].p;
+                let m_ij = pi.y * f[0] - pi.x * f[1] + f[5];
+                ws.mass[(NH + i, NH + j)] = m_ij;
+                ws.mass[(NH + j, NH + i)] = m_ij;
             }
         }
+        debug_assert_eq!(ws.mass.nrows(), dof);
 
         // Servos drive the joints; the reflected rotor inertia adds to M.
         for i in 0..n {
@@ -1064,6 +1153,17 @@ impl OdeSystem for Dynamics<'_> {
     type Error = ModelError;
 
     fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), ModelError> {
+        // Output evaluations always run in full (they fill the workspace
+        // that `record_outputs` reads); others may repeat the last one.
+        if self.record.is_none() {
+            let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
+            if let Some(memo) = self.ws.memo.get(&inputs, y)
+                && memo.len() == dy.len()
+            {
+                dy.copy_from_slice(memo);
+                return Ok(());
+            }
+        }
         let inputs = self.assemble(t, y)?;
         let body = self.body;
         let p = &body.params;
@@ -1144,6 +1244,7 @@ impl OdeSystem for Dynamics<'_> {
         if dy.iter().any(|v| !v.is_finite()) {
             return Err(ModelError::NonFinite { time: t });
         }
+        ws.memo.set(&inputs, y, dy);
 
         if let Some(rec) = self.record.as_deref_mut() {
             record_outputs(body, ws, &inputs, t, y, rec);

@@ -223,6 +223,35 @@ pub fn m2c(mass: &Matrix6<f64>, nu: &Vector6<f64>) -> Matrix6<f64> {
     c
 }
 
+/// The Coriolis-centripetal force C(nu) nu of [`m2c`], computed without
+/// forming C (Fossen 2021, Theorem 3.2): with M symmetrised and
+/// p1 = M11 nu1 + M12 nu2, p2 = M21 nu1 + M22 nu2 (the momenta dT/dnu1,
+/// dT/dnu2),
+///
+/// ```text
+/// C(nu) nu = [ -S(p1) nu2 ; -S(p1) nu1 - S(p2) nu2 ] = [ nu2 x p1 ; nu1 x p1 + nu2 x p2 ]
+/// ```
+///
+/// `mass`: a 6x6 mass matrix [kg, kg m, kg m^2]; `nu = [u v w p q r]`
+/// [m/s, rad/s]. Returns [N, N m]; equal to `m2c(mass, nu) * nu` up to
+/// rounding, at a fraction of the cost (no 6x6 product).
+pub fn coriolis_force(mass: &Matrix6<f64>, nu: &Vector6<f64>) -> Vector6<f64> {
+    let nu1 = Vector3::new(nu[0], nu[1], nu[2]);
+    let nu2 = Vector3::new(nu[3], nu[4], nu[5]);
+    let mut p1 = Vector3::zeros();
+    let mut p2 = Vector3::zeros();
+    for r in 0..3 {
+        for c in 0..6 {
+            let v = nu[c];
+            p1[r] += 0.5 * (mass[(r, c)] + mass[(c, r)]) * v;
+            p2[r] += 0.5 * (mass[(3 + r, c)] + mass[(c, 3 + r)]) * v;
+        }
+    }
+    let f = nu2.cross(&p1);
+    let m = nu1.cross(&p1) + nu2.cross(&p2);
+    Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -460,6 +489,26 @@ mod tests {
         assert!((cn[5] - munk).abs() < 1e-14 * ma.amax());
         for i in 0..5 {
             assert!(cn[i].abs() < 1e-15 * ma.amax());
+        }
+    }
+
+    #[test]
+    fn coriolis_force_is_m2c_times_nu() {
+        // Same formula, two evaluation orders: equal to rounding (a few ulps
+        // of |M| |nu|^2; 1e-12 relative leaves a margin of about 1e3).
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        for _ in 0..20 {
+            let mut m = Matrix6::zeros();
+            for r in 0..6 {
+                for c in 0..6 {
+                    m[(r, c)] = rng.next();
+                }
+            }
+            let nu = rng.vec6();
+            let expect = m2c(&m, &nu) * nu;
+            let got = coriolis_force(&m, &nu);
+            let scale = m.norm() * nu.norm_squared();
+            assert!((got - expect).norm() <= 1e-12 * scale, "{got} vs {expect}");
         }
     }
 
