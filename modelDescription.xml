@@ -2,10 +2,10 @@
 <fmiModelDescription
     fmiVersion="2.0"
     modelName="fish"
-    guid="{0e6fb36f-025f-8c4c-9fdc-5e43703239f9}"
+    guid="{edf4a7b0-480d-8236-a208-c841223c85b5}"
     description="Carangiform robotic fish: Fossen 6-DOF head, Kane 2-link tail, Lighthill reactive forces, DC servos"
     version="0.1.0"
-    generationTool="fish-fmu 0.1.0"
+    generationTool="fmi-layer 0.1.0 (fish-fmu)"
     variableNamingConvention="flat"
     numberOfEventIndicators="0">
 

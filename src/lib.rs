@@ -2,13 +2,17 @@
 //!
 //! Three layers, each knowing nothing of the one above it:
 //! - [`model`]: the physics, pure safe Rust (no FMI types, no `unsafe`).
-//! - [`fmi`]: a generic FMI 2.0 Co-Simulation layer (knows nothing of fish).
+//! - [`fmi`]: the generic FMI 2.0 Co-Simulation layer (the `fmi-layer`
+//!   crate, which knows nothing of fish).
 //! - [`slave`]: the fish's variable table and the adapter between the two.
 //!
 //! The C ABI itself (`fmi2*` symbols) lives in `exports`, behind the default
 //! feature `fmi-exports`.
 
-pub mod fmi;
+/// The generic FMI 2.0 Co-Simulation layer, a crate of its own
+/// (`fmu/fmi-layer`) that controller.fmu shares; re-exported under its old
+/// path.
+pub use fmi_layer as fmi;
 pub mod model;
 pub mod slave;
 

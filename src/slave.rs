@@ -2,13 +2,13 @@
 //! of truth for modelDescription.xml and the value references) and the
 //! adapter from [`Values`] to the model's [`Params`] and [`Inputs`].
 
-use crate::define_variables;
 use crate::fmi::slave::{Slave, StepError, Values};
 use crate::fmi::variables::{
     BaseUnit, DefaultExperiment, DisplayUnit, LogCategory, ModelInfo, Unit, Variable,
 };
 use crate::model::servo::ServoParams;
 use crate::model::{Fish, Inputs, ModelError, Outputs, Params};
+use fmi_layer::define_variables;
 
 const P: Params = Params::DEFAULT;
 

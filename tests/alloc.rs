@@ -331,7 +331,7 @@ fn the_serialized_state_holds_the_fish_state() {
         fmi2FreeInstance(c);
     }
     assert_eq!(st, OK);
-    // src/fmi/snapshot.rs: 24 header bytes and a 4-byte CRC around the
+    // fmu/fmi-layer/src/snapshot.rs: 24 header bytes and a 4-byte CRC around the
     // payload; the fish's part of the payload is a u32 version, time, grid
     // origin, a u64 length and the state vector (src/slave.rs).
     let fish_part = 4 + 8 + 8 + 8 + 8 * STATE_LEN;

@@ -84,7 +84,7 @@ fn fmi_rs_parses_and_validates_it() {
     assert_eq!(d.modelName, MODEL_INFO.model_name);
     assert_eq!(
         d.generationTool.as_deref(),
-        Some(format!("fish-fmu {}", env!("CARGO_PKG_VERSION")).as_str())
+        Some(fish::fmi::model_description::generation_tool(&MODEL_INFO).as_str())
     );
     assert_eq!(
         d.generationDateAndTime, None,

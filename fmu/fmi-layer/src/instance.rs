@@ -1029,7 +1029,7 @@ impl<S: Slave> Instance<S> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::testing::{LAG_INFO, Lag, LagVar, Recorder, lag_exact};
+    use crate::testing::{LAG_INFO, Lag, LagVar, Recorder, lag_exact};
 
     fn lag(rec: &Recorder) -> Instance<Lag> {
         Instance::new("safe", rec.sink(), false)

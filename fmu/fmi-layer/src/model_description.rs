@@ -25,9 +25,10 @@ use super::variables::{
     Causality, Initial, ModelInfo, Start, Unit, VarType, Variability, Variable,
 };
 
-/// The `generationTool` attribute: `fish-fmu <version>`.
-pub fn generation_tool(info: &ModelInfo) -> String {
-    format!("fish-fmu {}", info.version)
+/// The `generationTool` attribute: this layer and its version (the model's
+/// own version is the `version` attribute).
+pub fn generation_tool(_info: &ModelInfo) -> String {
+    concat!("fmi-layer ", env!("CARGO_PKG_VERSION"), " (fish-fmu)").to_owned()
 }
 
 /// The FMI 2.0 keyword of a causality.
@@ -865,7 +866,7 @@ pub fn check_table(info: &ModelInfo) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::variables::{
+    use crate::variables::{
         BaseUnit, DefaultExperiment, DisplayUnit, LogCategory, ModelInfo, Unit, Variable,
     };
 
@@ -943,11 +944,6 @@ mod tests {
     #[test]
     fn good_table_is_clean() {
         assert_eq!(check_table(&info(GOOD)), Vec::<String>::new());
-    }
-
-    #[test]
-    fn fish_table_is_clean() {
-        assert_eq!(check_table(&crate::slave::MODEL_INFO), Vec::<String>::new());
     }
 
     #[test]
@@ -1156,7 +1152,11 @@ mod tests {
         assert!(
             xml.contains("<DefaultExperiment startTime=\"0\" stopTime=\"1\" stepSize=\"0.1\"/>")
         );
-        assert!(xml.contains("generationTool=\"fish-fmu 1.0.0\""));
+        assert!(xml.contains(concat!(
+            "generationTool=\"fmi-layer ",
+            env!("CARGO_PKG_VERSION"),
+            " (fish-fmu)\""
+        )));
         // Inputs carry no initial attribute.
         assert!(!xml.contains("causality=\"input\" variability=\"continuous\" initial"));
         // The same table gives the same bytes.

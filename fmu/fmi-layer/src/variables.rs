@@ -281,8 +281,8 @@ pub struct ModelInfo {
 /// value references, and the static table of [`Variable`]s in the same order.
 ///
 /// ```
-/// use fish::fmi::variables::Variable;
-/// fish::define_variables! {
+/// use fmi_layer::variables::Variable;
+/// fmi_layer::define_variables! {
 ///     /// The example's variables.
 ///     pub enum Var: EXAMPLE_VARIABLES {
 ///         Gain = Variable::real_parameter("gain", 2.0),
@@ -312,17 +312,17 @@ macro_rules! define_variables {
             pub const ALL: &'static [$Enum] = &[$($Enum::$Var),*];
 
             /// The value reference of this variable.
-            pub const fn vr(self) -> $crate::fmi::variables::ValueReference {
-                self as $crate::fmi::variables::ValueReference
+            pub const fn vr(self) -> $crate::variables::ValueReference {
+                self as $crate::variables::ValueReference
             }
 
             /// The table entry of this variable.
-            pub fn variable(self) -> &'static $crate::fmi::variables::Variable {
+            pub fn variable(self) -> &'static $crate::variables::Variable {
                 &$TABLE[self as usize]
             }
         }
 
         /// The variable table, indexed by value reference.
-        $vis static $TABLE: &[$crate::fmi::variables::Variable] = &[$($def),*];
+        $vis static $TABLE: &[$crate::variables::Variable] = &[$($def),*];
     };
 }

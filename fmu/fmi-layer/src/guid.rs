@@ -100,7 +100,7 @@ impl Feed {
 /// with the RFC 9562 version (8) and variant (binary 10) bits set.
 pub fn guid_bytes(info: &ModelInfo) -> [u8; 16] {
     let mut f = Feed(Sha256::new());
-    f.str("fish-fmu guid v1");
+    f.str("fmi-layer guid v1");
     f.str(info.model_name);
     f.str(info.model_identifier);
     f.str(info.description);
@@ -161,8 +161,8 @@ pub fn guid(info: &ModelInfo) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::variables::{Initial, ModelInfo, Variable};
-    use crate::slave::MODEL_INFO;
+    use crate::testing::LAG_INFO as MODEL_INFO;
+    use crate::variables::{Initial, ModelInfo, Variable};
 
     /// `MODEL_INFO` with variable `i` replaced by `f(variable)`.
     fn with_variable(i: usize, f: impl FnOnce(&mut Variable)) -> ModelInfo {
@@ -204,11 +204,11 @@ mod tests {
     #[test]
     fn any_variable_attribute_changes_the_guid() {
         let base = guid(&MODEL_INFO);
-        // Variable 0 is an input with a unit and a range; the last one a
-        // parameter; change each field of each in turn.
+        // Variable 0 is an input with a range; the last one an integer
+        // output; change each field of each in turn.
         let last = MODEL_INFO.variables.len() - 1;
         let changes: Vec<(&str, ModelInfo)> = vec![
-            ("name", with_variable(0, |v| v.name = "tbf2")),
+            ("name", with_variable(0, |v| v.name = "u2")),
             (
                 "start",
                 with_variable(0, |v| {
@@ -223,24 +223,21 @@ mod tests {
             ("min", with_variable(0, |v| v.min = Some(0.5))),
             ("max", with_variable(0, |v| v.max = None)),
             ("description", with_variable(0, |v| v.description = "other")),
-            (
-                "depends_on",
-                with_variable(last, |v| v.depends_on = &["tbf"]),
-            ),
+            ("depends_on", with_variable(last, |v| v.depends_on = &["u"])),
             (
                 "initial_depends_on",
-                with_variable(last, |v| v.initial_depends_on = &["tbf"]),
+                with_variable(last, |v| v.initial_depends_on = &["u"]),
             ),
             (
                 "causality",
                 with_variable(last, |v| {
-                    v.causality = crate::fmi::variables::Causality::CalculatedParameter
+                    v.causality = crate::variables::Causality::CalculatedParameter
                 }),
             ),
             (
                 "variability",
                 with_variable(last, |v| {
-                    v.variability = crate::fmi::variables::Variability::Tunable
+                    v.variability = crate::variables::Variability::Tunable
                 }),
             ),
             (
@@ -249,14 +246,12 @@ mod tests {
             ),
             (
                 "type",
-                with_variable(last, |v| {
-                    v.var_type = crate::fmi::variables::VarType::Integer
-                }),
+                with_variable(last, |v| v.var_type = crate::variables::VarType::Boolean),
             ),
             (
                 "identifier",
                 ModelInfo {
-                    model_identifier: "fish2",
+                    model_identifier: "lag2",
                     ..MODEL_INFO
                 },
             ),

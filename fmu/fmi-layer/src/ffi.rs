@@ -9,7 +9,7 @@
 //! the call sequence and the values and logs), and its status returned.
 //!
 //! A model exports itself by calling these from 34 `#[unsafe(no_mangle)]`
-//! functions with its [`Slave`] type (see `src/exports.rs` of this crate).
+//! functions with its [`Slave`] type (see [`export_fmi2!`](crate::export_fmi2), which does it for a model).
 //!
 //! # Panics
 //! A panic inside any call is caught at the boundary: the call returns

@@ -16,3 +16,9 @@ pub mod snapshot;
 #[doc(hidden)]
 pub mod testing;
 pub mod variables;
+
+pub mod exports;
+
+/// The standard's types and typedefs (the FMI 2.0 headers through bindgen),
+/// re-exported for [`export_fmi2!`] and for the model crates' tests.
+pub use fmi_sys;
