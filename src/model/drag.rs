@@ -110,26 +110,53 @@ pub fn cross_flow_per_length(rho: f64, cd_c: f64, depth: f64, w: f64) -> f64 {
 }
 
 /// The moments `I_k = int_{t1}^{t2} t^k sqrt(1 - t^2) dt`, k = 0..3, for
-/// -1 <= t1 <= t2 <= 1, from the antiderivatives (s = sqrt(1 - t^2)):
+/// -1 <= t1 <= t2 <= 1, as differences of [`sqrt_weight_antiderivatives`]
+/// (what [`signed_square_moments`] does inline; kept for the tests).
+#[cfg(test)]
+fn sqrt_weight_moments(t1: f64, t2: f64) -> [f64; 4] {
+    let (f1, f2) = (
+        sqrt_weight_antiderivatives(t1),
+        sqrt_weight_antiderivatives(t2),
+    );
+    [f2[0] - f1[0], f2[1] - f1[1], f2[2] - f1[2], f2[3] - f1[3]]
+}
+
+/// Antiderivatives of t^k sqrt(1 - t^2), k = 0..3, at `t` in \[-1, 1\]
+/// (s = sqrt(1 - t^2)):
 ///
 /// ```text
 /// F0 = (t s + asin t) / 2          F1 = -s^3 / 3
 /// F2 = (asin t - t s (1 - 2 t^2)) / 8    F3 = -s^3 / 3 + s^5 / 5
 /// ```
-fn sqrt_weight_moments(t1: f64, t2: f64) -> [f64; 4] {
-    let antiderivatives = |t: f64| {
-        let s = (1.0 - t * t).max(0.0).sqrt();
-        let s3 = s * s * s;
-        let asin = t.asin();
-        [
-            0.5 * (t * s + asin),
-            -s3 / 3.0,
-            (asin - t * s * (1.0 - 2.0 * t * t)) / 8.0,
-            -s3 / 3.0 + s3 * s * s / 5.0,
-        ]
-    };
-    let (f1, f2) = (antiderivatives(t1), antiderivatives(t2));
-    [f2[0] - f1[0], f2[1] - f1[1], f2[2] - f1[2], f2[3] - f1[3]]
+///
+/// At t = +-1 (s = 0, asin t = +-pi/2) the closed values
+/// \[+-pi/4, 0, +-pi/16, 0\] are returned without calling asin and sqrt.
+fn sqrt_weight_antiderivatives(t: f64) -> [f64; 4] {
+    if t == 1.0 {
+        return [
+            0.5 * std::f64::consts::FRAC_PI_2,
+            0.0,
+            std::f64::consts::FRAC_PI_2 / 8.0,
+            0.0,
+        ];
+    }
+    if t == -1.0 {
+        return [
+            -0.5 * std::f64::consts::FRAC_PI_2,
+            0.0,
+            -std::f64::consts::FRAC_PI_2 / 8.0,
+            0.0,
+        ];
+    }
+    let s = (1.0 - t * t).max(0.0).sqrt();
+    let s3 = s * s * s;
+    let asin = t.asin();
+    [
+        0.5 * (t * s + asin),
+        -s3 / 3.0,
+        (asin - t * s * (1.0 - 2.0 * t * t)) / 8.0,
+        -s3 / 3.0 + s3 * s * s / 5.0,
+    ]
 }
 
 /// `(F, G)` with `F = int_{-1}^{1} sqrt(1 - t^2) |alpha + beta t| (alpha + beta t) dt`
@@ -138,7 +165,7 @@ fn sqrt_weight_moments(t1: f64, t2: f64) -> [f64; 4] {
 ///
 /// The integrand changes sign at t* = -alpha / beta; on each side of t*
 /// (clipped to [-1, 1]) it is `sign * (alpha^2 + 2 alpha beta t + beta^2 t^2)`
-/// times the weight, integrated exactly by [`sqrt_weight_moments`].
+/// times the weight, integrated exactly with [`sqrt_weight_antiderivatives`].
 fn signed_square_moments(alpha: f64, beta: f64) -> (f64, f64) {
     let split = if beta != 0.0 {
         (-alpha / beta).clamp(-1.0, 1.0)
@@ -147,12 +174,19 @@ fn signed_square_moments(alpha: f64, beta: f64) -> (f64, f64) {
     };
     let mut f = 0.0;
     let mut g = 0.0;
-    for (t1, t2) in [(-1.0, split), (split, 1.0)] {
+    // The antiderivatives at -1, t* and 1, each evaluated once.
+    let f_lo = sqrt_weight_antiderivatives(-1.0);
+    let f_split = sqrt_weight_antiderivatives(split);
+    let f_hi = sqrt_weight_antiderivatives(1.0);
+    for (t1, t2, a1, a2) in [
+        (-1.0, split, &f_lo, &f_split),
+        (split, 1.0, &f_split, &f_hi),
+    ] {
         if t2 <= t1 {
             continue;
         }
         let sign = (alpha + beta * 0.5 * (t1 + t2)).signum();
-        let [i0, i1, i2, i3] = sqrt_weight_moments(t1, t2);
+        let [i0, i1, i2, i3] = [a2[0] - a1[0], a2[1] - a1[1], a2[2] - a1[2], a2[3] - a1[3]];
         let (c0, c1, c2) = (alpha * alpha, 2.0 * alpha * beta, beta * beta);
         f += sign * (c0 * i0 + c1 * i1 + c2 * i2);
         g += sign * (c0 * i1 + c1 * i2 + c2 * i3);
@@ -351,6 +385,27 @@ mod tests {
         let tau = head_drag(&p, &nu);
         for i in 0..6 {
             assert!((tau[i] + p.linear[i] * nu[i]).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn antiderivatives_at_the_ends_are_the_closed_values() {
+        // At t = +-1, s = 0 and asin t = +-pi/2 exactly in floating point
+        // (asin is correctly rounded there), so the shortcut must give the
+        // general formula's values bit for bit.
+        for t in [-1.0f64, 1.0] {
+            let s = (1.0 - t * t).max(0.0).sqrt();
+            let asin = t.asin();
+            let general = [
+                0.5 * (t * s + asin),
+                -(s * s * s) / 3.0,
+                (asin - t * s * (1.0 - 2.0 * t * t)) / 8.0,
+                -(s * s * s) / 3.0 + s * s * s * s * s / 5.0,
+            ];
+            let got = sqrt_weight_antiderivatives(t);
+            for (a, b) in got.iter().zip(general) {
+                assert_eq!(*a, b, "t = {t}");
+            }
         }
     }
 

@@ -131,10 +131,10 @@ impl BodyWave {
         de * s + self.wavenumber * e * c
     }
 
-    /// h and the partial derivatives listed in the module doc.
-    fn partials(&self, xi: f64, phi: f64) -> Partials {
+    /// h and the partial derivatives listed in the module doc, at `xi` with
+    /// `(s, c)` = (sin, cos)(k xi - phi).
+    fn partials(&self, xi: f64, (s, c): (f64, f64)) -> Partials {
         let k = self.wavenumber;
-        let (s, c) = (k * xi - phi).sin_cos();
         let e = self.envelope(xi);
         let de = self.amplitude * (self.c1 + 2.0 * self.c2 * xi);
         let dde = 2.0 * self.amplitude * self.c2;
@@ -149,42 +149,70 @@ impl BodyWave {
     }
 
     /// The root xi of G(xi) = (xi - xi0)^2 + (h(xi) - h0)^2 - len^2 in
-    /// (xi0, xi0 + len]: safeguarded Newton from the upper end (module doc).
-    fn next_joint_xi(&self, phi: f64, xi0: f64, h0: f64, len: f64) -> f64 {
+    /// (xi0, xi0 + len]: safeguarded Newton from the upper end (module doc),
+    /// with (sin, cos)(k xi - phi) at the root.
+    ///
+    /// Stopping rule: after an accepted Newton step delta the error of the
+    /// new iterate is about C delta^2 with C = |G''| / (2 |G'|) (quadratic
+    /// convergence; e.g. Dahlquist and Bjorck, *Numerical Methods*, sec.
+    /// 6.3), G'' = 2 (1 + h_xi^2 + (h - h0) h_xixi); the iteration stops once
+    /// that is below a quarter of an ulp of xi. It also stops on G = 0, on a
+    /// Newton step or bracket below rounding (a Newton step that rounds
+    /// onto the bracket's end is not a reason to bisect: G is then rounding
+    /// noise), or after `MAX_ITER` iterations. The
+    /// sine and cosine of the last evaluation are carried to the final
+    /// iterate by their Taylor series to second order (the neglected term
+    /// is (k delta)^3 / 6; the rule above stops with k delta below about
+    /// 1e-8 for the paper's wave, so it is below 1e-24), saving one sin_cos
+    /// per joint.
+    fn next_joint_xi(&self, phi: f64, xi0: f64, h0: f64, len: f64) -> (f64, (f64, f64)) {
         // Newton converges quadratically; bisection alone needs at most ~60
         // halvings of a double interval, so 100 iterations always suffice.
         const MAX_ITER: usize = 100;
+        let k = self.wavenumber;
         let (mut lo, mut hi) = (xi0, xi0 + len);
         let mut xi = hi;
         for _ in 0..MAX_ITER {
-            let (s, c) = (self.wavenumber * xi - phi).sin_cos();
+            let (s, c) = (k * xi - phi).sin_cos();
             let e = self.envelope(xi);
             let de = self.amplitude * (self.c1 + 2.0 * self.c2 * xi);
             let dxi = xi - xi0;
             let dh = e * s - h0;
             let g = dxi * dxi + dh * dh - len * len;
             if g == 0.0 {
-                return xi;
+                return (xi, (s, c));
             }
             if g < 0.0 {
                 lo = xi;
             } else {
                 hi = xi;
             }
-            let dg = 2.0 * (dxi + dh * (de * s + self.wavenumber * e * c));
-            let mut next = xi - g / dg;
-            if !(next > lo && next < hi) {
-                // Newton left the bracket (or dg was 0 or NaN): bisect.
-                next = 0.5 * (lo + hi);
+            let h_xi = de * s + k * e * c;
+            let dg = 2.0 * (dxi + dh * h_xi);
+            let newton = xi - g / dg;
+            let scale = xi.abs() + len;
+            // A Newton step below rounding is convergence, even where it
+            // lands on the bracket's end (G is then rounding noise).
+            let mut converged = (newton - xi).abs() <= 2.0 * f64::EPSILON * scale;
+            let accepted = converged || (newton > lo && newton < hi);
+            // Newton left the bracket (or dg was 0 or NaN): bisect.
+            let next = if accepted { newton } else { 0.5 * (lo + hi) };
+            let step = next - xi;
+            converged = converged || hi - lo <= 2.0 * f64::EPSILON * scale;
+            if accepted && !converged {
+                let h_xixi = 2.0 * self.amplitude * self.c2 * s + 2.0 * k * de * c - k * k * e * s;
+                let curvature = (1.0 + h_xi * h_xi + dh * h_xixi).abs() / dg.abs();
+                converged = curvature * step * step <= 0.25 * f64::EPSILON * next.abs();
             }
-            let converged = (next - xi).abs() <= 2.0 * f64::EPSILON * (xi.abs() + len)
-                || hi - lo <= 2.0 * f64::EPSILON * (xi.abs() + len);
+            // (sin, cos)(k (xi + step) - phi) to second order in k step.
+            let ks = k * step;
+            let half_ks2 = 0.5 * ks * ks;
             xi = next;
             if converged {
-                break;
+                return (xi, (s + c * ks - s * half_ks2, c - s * ks - c * half_ks2));
             }
         }
-        xi
+        (xi, (k * xi - phi).sin_cos())
     }
 
     /// Walks the chain joint by joint (see the module doc) and calls
@@ -206,8 +234,8 @@ impl BodyWave {
             if !(len > 0.0 && len.is_finite()) {
                 return Some(j);
             }
-            let xn = self.next_joint_xi(phi, xi, h, len);
-            let q = self.partials(xn, phi);
+            let (xn, sc) = self.next_joint_xi(phi, xi, h, len);
+            let q = self.partials(xn, sc);
             let dxi = xn - xi;
             let dh = q.h - h;
             let den = dxi + dh * q.h_xi;
