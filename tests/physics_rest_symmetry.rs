@@ -3,17 +3,17 @@
 //! - Zero amplitude with W = B keeps the fish exactly at rest.
 //! - With the CG on the body axis, planar tail motion keeps z, roll and pitch
 //!   at zero; at the default CG offset (below the CB) roll and pitch stay
-//!   small and the depth does not drift.
+//!   small (the depth: tests/physics_depth.rs).
 //! - Shifting the wave phase by pi mirrors the motion in the fish's xz plane.
 //!
-//! The runs are 10 s of model time (40 s for the CG-offset tests) in
+//! The runs are 10 s of model time (40 s for the CG-offset test) in
 //! release; in debug builds they are shortened to 2 s (the properties hold
 //! at any time) and the 40 s runs are skipped:
 //! `cargo test --release --test physics_rest_symmetry` runs everything.
 
 mod common;
 
-use common::{PITCH, ROLL, X, Y, YAW, Z, fish, max_abs, mean, model_time, phase_index, sample};
+use common::{PITCH, ROLL, X, Y, YAW, Z, fish, max_abs, model_time, phase_index, sample};
 use fish::model::{Fish, Inputs, Params};
 use std::f64::consts::PI;
 
@@ -127,35 +127,12 @@ fn default_cg_offset_keeps_roll_and_pitch_small() {
     assert!(pitch < 0.05, "max |pitch| = {pitch}");
 }
 
-#[test]
-#[ignore = "model finding: at the default CG offset the fish rises steadily (z cycle means \
-            -1.0e-3 m over 20-30 s, -5.1e-3 m over 30-40 s; 0.11 m after 120 s)"]
-fn default_cg_offset_depth_does_not_drift() {
-    // Issue 2: at the default CG offset the depth does not drift. W = B,
-    // so there is no net vertical force at rest. Bound: |z| < 1 cm over
-    // 40 s (5 m swum), and the cycle means of z over two late windows of
-    // whole cycles (20-30 s and 30-40 s) within 1 mm.
-    let params = Params::DEFAULT;
-    let inputs = Inputs::DEFAULT;
-    let mut f = fish(params);
-    let dt = 0.01;
-    let out = sample(&mut f, &inputs, 40.0, dt);
-    let z = max_abs(out.iter().map(|o| o.eta[Z]));
-    let per_s = (1.0 / dt).round() as usize;
-    let late1 = mean(out[20 * per_s..30 * per_s].iter().map(|o| o.eta[Z]));
-    let late2 = mean(out[30 * per_s..40 * per_s].iter().map(|o| o.eta[Z]));
-    let w1 = mean(out[20 * per_s..30 * per_s].iter().map(|o| o.nu[2]));
-    let w2 = mean(out[30 * per_s..40 * per_s].iter().map(|o| o.nu[2]));
-    eprintln!(
-        "max |z| {z:.4e} m; z means: 20-30 s {late1:.4e} m, 30-40 s {late2:.4e} m; \
-         mean heave w {w1:.3e}, {w2:.3e} m/s"
-    );
-    assert!(z < 0.01, "max |z| = {z}");
-    assert!(
-        (late2 - late1).abs() < 1e-3,
-        "z means {late1} and {late2} m"
-    );
-}
+// The depth at the default CG offset: tests/physics_depth.rs. A neutrally
+// buoyant body has no depth-restoring force, and the roll at the tail-beat
+// frequency gives the tail's lateral forces a mean vertical component
+// (about 2e-4 N upward at the defaults, the weight of 22 mg); the tests
+// there show that the slow rise is that force (momentum balance, step
+// independence, second-order mechanism) and bound it.
 
 /// Runs two fish for `duration`, the second with its wave phase shifted by
 /// pi, both from the same tail configuration (see the callers), sampling
