@@ -11,7 +11,7 @@
 //! defaults about -2e-4 N (upward, the weight of 22 mg). These tests show
 //! that the slow rise is that force, and not a numerical or a modelling
 //! artefact:
-//! - the depth after 20 s is independent of `internal_step` (RK4's fourth
+//! - the depth after 40 s is independent of `internal_step` (RK4's fourth
 //!   order convergence);
 //! - the vertical momentum of the fish and its water changes exactly by the
 //!   impulse of the external forces, recomputed here from the outputs and
@@ -19,7 +19,8 @@
 //! - the mean external vertical force is the roll-correlated side force and
 //!   equals the product of the first harmonics of roll and side force; the
 //!   heave it drives accelerates the added mass m + k2 m_f;
-//! - it vanishes at least quadratically with the amplitude;
+//! - it falls faster than the amplitude squared (its bound, the product of
+//!   roll and side-force amplitudes, as the cube in free swimming);
 //! - the rise is bounded by a terminal climb of 2 % of the distance swum,
 //!   and a ballast of 22 mg (what a robot trims with) cancels it.
 //!
@@ -27,7 +28,7 @@
 //! `physics_rest_symmetry::cg_on_the_axis_keeps_planar_swimming_planar`.)
 //!
 //! Every test swims tens of seconds: they run in release builds,
-//! `cargo test --release --test physics_depth` (about 15 s in all).
+//! `cargo test --release --test physics_depth` (about 5 s in all).
 
 mod common;
 
@@ -477,16 +478,18 @@ fn steady_stats(amplitude_scale: f64, settle: f64) -> Stats {
 
 #[test]
 #[cfg_attr(debug_assertions, ignore = "200 s of swimming: run with --release")]
-fn vertical_force_vanishes_at_least_quadratically_with_the_amplitude() {
+fn vertical_force_falls_faster_than_the_amplitude_squared() {
     // Halving amplitude_scale: the side force Y = TE force + cross-flow drag
     // is m u w and rho Cd d |w| w, with w ~ A f and u ~ U ~ A f (Lighthill
     // with quadratic drag: constant stride), so |Y_1| falls 4 times (within
     // 20 %: the rigid-link fit and the servo are nonlinear in A); the roll,
     // a linear response to the lateral forces, at least 2 times (a linear
-    // part ~ A plus second-order heeling terms). So |F_z| <= (1/2)|S_1||Y_1|
-    // falls at least 8 times (measured 11.7; the phase between roll and
-    // side force also changes, and F_z changes sign near A = 0.25). The
-    // speed's time constant doubles at half amplitude: settle 120 s.
+    // part ~ A plus second-order heeling terms). So the bound
+    // (1/2)|S_1||Y_1| on |F_z| falls at least 8 times, and F_z with it
+    // (measured 11.7; cos(Delta), the phase between roll and side force,
+    // also changes: F_z changes sign near A = 0.25, so the ratio of F_z
+    // itself is only checked at this halving). The speed's time constant
+    // doubles at half amplitude: settle 120 s.
     let full = steady_stats(1.0, 60.0);
     let half = steady_stats(0.5, 120.0);
     eprintln!(
