@@ -1,5 +1,8 @@
-//! Packages fish.fmu: `cargo run --release -p fmu`.
+//! Packages fish.fmu: `cargo run --release -p fmu`; and controller.fmu, the
+//! autopilot exported from the same FMI layer (examples/controller):
+//! `cargo run --release -p fmu -- controller`.
 //!
+//! For fish.fmu:
 //! 1. Checks the variable table ([`check_table`]) and that the committed
 //!    modelDescription.xml at the repository root is the one generated from
 //!    it (it must be: regenerate it with
@@ -12,6 +15,13 @@
 //! 4. Renders documentation/index.html from `fmu/documentation/index.html`.
 //! 5. Writes `<target dir>/fmu/fish.fmu` (deterministic zip, deflate) and,
 //!    next to it, `fish_ref.csv` and `fish_ref.opt`.
+//!
+//! For controller.fmu: the committed examples/controller/modelDescription.xml
+//! (its crate's tests check it against the variable table: the packager
+//! does not link the controller, whose `fmi2*` symbols would clash with
+//! the fish's), the release cdylib `libcontroller.so` and the static
+//! documentation in examples/controller/documentation/, into
+//! `<target dir>/fmu/controller.fmu`.
 //!
 //! Any failure stops the run with a message naming its cause; nothing is
 //! faked and no half-written archive is left behind.
@@ -145,10 +155,56 @@ fn build_cdylib(
     found.ok_or_else(|| format!("cargo built no cdylib `lib{lib_name}.so` for {package}"))
 }
 
-fn run() -> Result<(), String> {
-    if let Some(arg) = std::env::args().nth(1) {
+/// controller.fmu: the committed XML, the release cdylib and the static
+/// documentation (module documentation).
+fn package_controller(cargo: &Path, root: &Path, target_dir: &Path) -> Result<(), String> {
+    let dir = root.join("examples").join("controller");
+    let xml_path = dir.join("modelDescription.xml");
+    let xml = std::fs::read_to_string(&xml_path)
+        .map_err(|e| format!("reading {}: {e}", xml_path.display()))?;
+    if !xml.contains("modelIdentifier=\"controller\"") {
         return Err(format!(
-            "unexpected argument {arg:?}: usage: cargo run --release -p fmu"
+            "{} does not declare modelIdentifier \"controller\"",
+            xml_path.display()
+        ));
+    }
+    let so_path = build_cdylib(cargo, root, "controller", "controller")?;
+    let so = std::fs::read(&so_path).map_err(|e| format!("reading {}: {e}", so_path.display()))?;
+    let mut entries = vec![
+        Entry::file("modelDescription.xml", xml.as_bytes()),
+        Entry {
+            name: "binaries/linux64/controller.so".into(),
+            data: so,
+            executable: true,
+        },
+    ];
+    let docs_dir = dir.join("documentation");
+    if !docs_dir.join("index.html").is_file() {
+        return Err(format!("{}/index.html is missing", docs_dir.display()));
+    }
+    let index = std::fs::read(docs_dir.join("index.html"))
+        .map_err(|e| format!("reading {}/index.html: {e}", docs_dir.display()))?;
+    entries.push(Entry::file("documentation/index.html", index));
+    for (name, data) in extra_docs(&docs_dir)? {
+        entries.push(Entry::file(format!("documentation/{name}"), data));
+    }
+    let out_dir = target_dir.join("fmu");
+    std::fs::create_dir_all(&out_dir)
+        .map_err(|e| format!("creating {}: {e}", out_dir.display()))?;
+    let fmu_path = out_dir.join("controller.fmu");
+    write_zip(&fmu_path, &entries)?;
+    println!("{}", fmu_path.display());
+    Ok(())
+}
+
+fn run() -> Result<(), String> {
+    let arg = std::env::args().nth(1);
+    if !matches!(arg.as_deref(), None | Some("fish") | Some("controller"))
+        || std::env::args().nth(2).is_some()
+    {
+        return Err(format!(
+            "unexpected arguments {:?}: usage: cargo run --release -p fmu [-- fish | controller]",
+            std::env::args().skip(1).collect::<Vec<_>>()
         ));
     }
     if !(cfg!(target_os = "linux") && cfg!(target_pointer_width = "64")) {
@@ -169,6 +225,9 @@ fn run() -> Result<(), String> {
         .map_err(|e| format!("cargo metadata: {e}"))?;
     let root = metadata.workspace_root.clone().into_std_path_buf();
     let target_dir = metadata.target_directory.clone().into_std_path_buf();
+    if arg.as_deref() == Some("controller") {
+        return package_controller(&cargo, &root, &target_dir);
+    }
     let package = metadata
         .root_package()
         .ok_or("the workspace root is not a package")?;

@@ -1,0 +1,20 @@
+//! controller.fmu: the heading and speed autopilot of fish.fmu as an FMI 2.0
+//! Co-Simulation FMU, exported from the same generic layer as fish.fmu
+//! (the `fmi-layer` crate), with no change to that layer: the proof that
+//! the layer is generic.
+//!
+//! - [`autopilot`]: the control law, pure safe Rust (no FMI types).
+//! - [`slave`]: the variable table and the adapter to the layer.
+//! - `exports`: the 34 `fmi2*` functions, one macro call.
+//!
+//! Connected to fish.fmu (x, y, yaw from the fish; tbf, tail_offset to it),
+//! it makes the fish follow up to eight waypoints: the SSP system built by
+//! `python -m fishtools.system` and tested in python/tests/test_system.py.
+
+pub mod autopilot;
+pub mod slave;
+
+/// The C ABI of controller.so.
+pub mod exports {
+    fmi_layer::export_fmi2!(crate::slave::ControllerSlave);
+}

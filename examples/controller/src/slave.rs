@@ -1,0 +1,435 @@
+//! The autopilot behind the generic FMI layer: its variable table (the one
+//! source of truth for modelDescription.xml and the value references) and
+//! the adapter from [`Values`] to [`Autopilot`].
+//!
+//! Timing, as a co-simulation master sees it: at each fmi2DoStep from `t`
+//! the controller records the pose inputs at `t` (the fish's outputs at
+//! `t`); when `t` reaches a control instant (every `period` from the start
+//! time) it runs one control period. The commands are outputs from the
+//! end of that step on, held constant (zero-order hold) until the next
+//! control instant, so the loop has one communication step of delay and
+//! no algebraic loop (the outputs do not depend on the inputs at the same
+//! instant).
+
+use fmi_layer::define_variables;
+use fmi_layer::slave::{Slave, StepError, Values};
+use fmi_layer::variables::{
+    BaseUnit, DefaultExperiment, DisplayUnit, LogCategory, ModelInfo, Unit, VarType, Variability,
+    Variable,
+};
+
+use crate::autopilot::{
+    Autopilot, Command, DEFAULT_ROUTE, Gains, MAX_WAYPOINTS, Sample, WINDOW_CAPACITY,
+};
+
+const G: Gains = Gains::DEFAULT;
+
+/// A discrete Real output (piecewise constant between control instants).
+const fn command_output(name: &'static str) -> Variable {
+    Variable {
+        variability: Variability::Discrete,
+        ..Variable::real_output(name)
+    }
+}
+
+/// A discrete Integer output.
+const fn integer_output(name: &'static str) -> Variable {
+    Variable {
+        var_type: VarType::Integer,
+        variability: Variability::Discrete,
+        ..Variable::real_output(name)
+    }
+}
+
+/// A discrete Boolean output.
+const fn boolean_output(name: &'static str) -> Variable {
+    Variable {
+        var_type: VarType::Boolean,
+        variability: Variability::Discrete,
+        ..Variable::real_output(name)
+    }
+}
+
+/// Waypoint `k`'s coordinate: the default route's, else 0.
+const fn waypoint(k: usize, east: bool) -> f64 {
+    if k < DEFAULT_ROUTE.len() {
+        if east {
+            DEFAULT_ROUTE[k].1
+        } else {
+            DEFAULT_ROUTE[k].0
+        }
+    } else {
+        0.0
+    }
+}
+
+/// A waypoint coordinate parameter.
+const fn wp(name: &'static str, k: usize, east: bool) -> Variable {
+    Variable::real_parameter(name, waypoint(k, east))
+        .unit("m")
+        .range(-1e4, 1e4)
+}
+
+define_variables! {
+    /// The controller's variables; the discriminant is the value reference.
+    pub enum Var: VARIABLES {
+        // ---- inputs: the fish's pose (connect to fish.fmu's outputs) ----
+        X = Variable::real_input("x", 0.0).unit("m").range(-1e6, 1e6)
+            .describe("North position of the fish's head (fish.fmu output x)"),
+        Y = Variable::real_input("y", 0.0).unit("m").range(-1e6, 1e6)
+            .describe("East position of the fish's head (fish.fmu output y)"),
+        Yaw = Variable::real_input("yaw", 0.0).unit("rad").display_unit("deg").range(-1e6, 1e6)
+            .describe("Yaw of the fish's head, wrapped or not (fish.fmu output yaw)"),
+        SpeedSetpoint = Variable::real_input("speed_setpoint", 0.15).unit("m/s").display_unit("cm/s")
+            .range(0.0, 1.0)
+            .describe("Speed set point U_d"),
+        // ---- parameters ----
+        Radius = Variable::real_parameter("radius", 0.3).unit("m").range(1e-3, 100.0)
+            .describe("Acceptance radius of a waypoint"),
+        Period = Variable::real_parameter("period", G.period).unit("s").range(1e-3, 10.0)
+            .describe("Control period (the commands change every period)"),
+        KPsi = Variable::real_parameter("k_psi", G.k_psi).range(0.0, 100.0)
+            .describe("tail_offset per rad of heading error"),
+        KR = Variable::real_parameter("k_r", G.k_r).unit("s").range(0.0, 100.0)
+            .describe("tail_offset per rad/s of mean yaw rate"),
+        OffsetMax = Variable::real_parameter("offset_max", G.offset_max).unit("rad").display_unit("deg")
+            .range(0.0, 0.8)
+            .describe("tail_offset limit (fish.fmu accepts 0.8)"),
+        Stride = Variable::real_parameter("stride", G.stride).unit("m").range(1e-3, 10.0)
+            .describe("Feed-forward speed per TBF (tbf_ff = U_d / stride)"),
+        KU = Variable::real_parameter("k_u", G.k_u).unit("s/m").range(0.0, 1e3)
+            .describe("TBF per m/s of speed error"),
+        KI = Variable::real_parameter("k_i", G.k_i).unit("1/m").range(0.0, 1e3)
+            .describe("TBF per m of integrated speed error (per s)"),
+        Band = Variable::real_parameter("band", G.band).range(0.0, 10.0)
+            .describe("The speed error is integrated only within this fraction of the set point"),
+        TbfMin = Variable::real_parameter("tbf_min", G.tbf_min).unit("Hz").range(0.0, 5.0)
+            .describe("Lowest commanded TBF"),
+        TbfMax = Variable::real_parameter("tbf_max", G.tbf_max).unit("Hz").range(0.0, 5.0)
+            .describe("Highest commanded TBF (keep it below the speed peak of the fish)"),
+        WaypointCount = Variable::integer_parameter("waypoint_count", DEFAULT_ROUTE.len() as i32)
+            .range(1.0, MAX_WAYPOINTS as f64)
+            .describe("Number of waypoints used, from wp1 on"),
+        Wp1X = wp("wp1_x", 0, false).describe("Waypoint 1, north"),
+        Wp1Y = wp("wp1_y", 0, true).describe("Waypoint 1, east"),
+        Wp2X = wp("wp2_x", 1, false).describe("Waypoint 2, north"),
+        Wp2Y = wp("wp2_y", 1, true).describe("Waypoint 2, east"),
+        Wp3X = wp("wp3_x", 2, false).describe("Waypoint 3, north"),
+        Wp3Y = wp("wp3_y", 2, true).describe("Waypoint 3, east"),
+        Wp4X = wp("wp4_x", 3, false).describe("Waypoint 4, north"),
+        Wp4Y = wp("wp4_y", 3, true).describe("Waypoint 4, east"),
+        Wp5X = wp("wp5_x", 4, false).describe("Waypoint 5, north"),
+        Wp5Y = wp("wp5_y", 4, true).describe("Waypoint 5, east"),
+        Wp6X = wp("wp6_x", 5, false).describe("Waypoint 6, north"),
+        Wp6Y = wp("wp6_y", 5, true).describe("Waypoint 6, east"),
+        Wp7X = wp("wp7_x", 6, false).describe("Waypoint 7, north"),
+        Wp7Y = wp("wp7_y", 6, true).describe("Waypoint 7, east"),
+        Wp8X = wp("wp8_x", 7, false).describe("Waypoint 8, north"),
+        Wp8Y = wp("wp8_y", 7, true).describe("Waypoint 8, east"),
+        // ---- outputs: the commands (connect to fish.fmu's inputs) ----
+        Tbf = command_output("tbf").unit("Hz")
+            .describe("Commanded tail-beat frequency (0 once the route is done)"),
+        TailOffset = command_output("tail_offset").unit("rad").display_unit("deg")
+            .describe("Commanded steering offset (0 once the route is done)"),
+        // ---- outputs: what the controller sees ----
+        HeadingSetpoint = command_output("heading_setpoint").unit("rad").display_unit("deg")
+            .describe("Heading toward the current waypoint, atan2(y_w - y, x_w - x) (0 before the first period and once done)"),
+        MeanSpeed = command_output("mean_speed").unit("m/s").display_unit("cm/s")
+            .describe("Progress speed over the last tail-beat period"),
+        Distance = command_output("distance").unit("m")
+            .describe("Distance to the current waypoint at the last control instant"),
+        Target = integer_output("target")
+            .describe("The waypoint aimed at, from 1; waypoint_count + 1 once the route is done"),
+        Done = boolean_output("done").describe("Every waypoint has been reached"),
+    }
+}
+
+const fn base(kg: i32, m: i32, s: i32, rad: i32) -> BaseUnit {
+    BaseUnit {
+        kg,
+        m,
+        s,
+        a: 0,
+        k: 0,
+        mol: 0,
+        cd: 0,
+        rad,
+    }
+}
+
+const fn unit(name: &'static str, base: BaseUnit) -> Unit {
+    Unit {
+        name,
+        base,
+        display_units: &[],
+    }
+}
+
+static UNITS: &[Unit] = &[
+    unit("m", base(0, 1, 0, 0)),
+    unit("s", base(0, 0, 1, 0)),
+    unit("1/m", base(0, -1, 0, 0)),
+    unit("s/m", base(0, -1, 1, 0)),
+    unit("Hz", base(0, 0, -1, 0)),
+    Unit {
+        name: "rad",
+        base: base(0, 0, 0, 1),
+        display_units: &[DisplayUnit {
+            name: "deg",
+            factor: 180.0 / std::f64::consts::PI,
+            offset: 0.0,
+        }],
+    },
+    Unit {
+        name: "m/s",
+        base: base(0, 1, -1, 0),
+        display_units: &[DisplayUnit {
+            name: "cm/s",
+            factor: 100.0,
+            offset: 0.0,
+        }],
+    },
+];
+
+static LOG_CATEGORIES: &[LogCategory] = &[
+    LogCategory {
+        name: "logEvents",
+        description: "Waypoints reached",
+    },
+    LogCategory {
+        name: "logStatusWarning",
+        description: "Calls that return fmi2Warning",
+    },
+    LogCategory {
+        name: "logStatusDiscard",
+        description: "Calls that return fmi2Discard",
+    },
+    LogCategory {
+        name: "logStatusError",
+        description: "Calls that return fmi2Error",
+    },
+    LogCategory {
+        name: "logStatusFatal",
+        description: "Calls that return fmi2Fatal",
+    },
+    LogCategory {
+        name: "logAll",
+        description: "Every message",
+    },
+    LogCategory {
+        name: "logCalls",
+        description: "A trace of every fmi2 call with its arguments",
+    },
+];
+
+/// The static description of controller.fmu.
+pub static MODEL_INFO: ModelInfo = ModelInfo {
+    model_name: "controller",
+    model_identifier: "controller",
+    description: "Heading and speed autopilot for fish.fmu: waypoints to tail_offset and tbf",
+    version: env!("CARGO_PKG_VERSION"),
+    variables: VARIABLES,
+    units: UNITS,
+    log_categories: LOG_CATEGORIES,
+    default_experiment: DefaultExperiment {
+        start_time: 0.0,
+        stop_time: 120.0,
+        step_size: 0.02,
+    },
+    can_interpolate_inputs: false,
+    max_output_derivative_order: 0,
+};
+
+/// The waypoint parameters, in order.
+const WAYPOINTS: [(Var, Var); MAX_WAYPOINTS] = [
+    (Var::Wp1X, Var::Wp1Y),
+    (Var::Wp2X, Var::Wp2Y),
+    (Var::Wp3X, Var::Wp3Y),
+    (Var::Wp4X, Var::Wp4Y),
+    (Var::Wp5X, Var::Wp5Y),
+    (Var::Wp6X, Var::Wp6Y),
+    (Var::Wp7X, Var::Wp7Y),
+    (Var::Wp8X, Var::Wp8Y),
+];
+
+/// controller.fmu's model behind the FMI layer.
+#[derive(Debug, Clone)]
+pub struct ControllerSlave {
+    pilot: Autopilot,
+    /// The next control instant [s].
+    next_update: f64,
+}
+
+fn gains_from(values: &Values) -> Gains {
+    let r = |v: Var| values.real(v.vr());
+    Gains {
+        period: r(Var::Period),
+        k_psi: r(Var::KPsi),
+        k_r: r(Var::KR),
+        offset_max: r(Var::OffsetMax),
+        stride: r(Var::Stride),
+        k_u: r(Var::KU),
+        k_i: r(Var::KI),
+        band: r(Var::Band),
+        tbf_min: r(Var::TbfMin),
+        tbf_max: r(Var::TbfMax),
+    }
+}
+
+fn route_from(values: &Values) -> Vec<(f64, f64)> {
+    let n = values
+        .integer(Var::WaypointCount.vr())
+        .clamp(1, MAX_WAYPOINTS as i32) as usize;
+    WAYPOINTS[..n]
+        .iter()
+        .map(|(x, y)| (values.real(x.vr()), values.real(y.vr())))
+        .collect()
+}
+
+impl ControllerSlave {
+    fn write_outputs(&self, values: &mut Values) {
+        let c: Command = self.pilot.command;
+        let finite_or_zero = |v: f64| if v.is_finite() { v } else { 0.0 };
+        values.set_real(Var::Tbf.vr(), c.tbf);
+        values.set_real(Var::TailOffset.vr(), c.tail_offset);
+        values.set_real(
+            Var::HeadingSetpoint.vr(),
+            finite_or_zero(c.heading_setpoint),
+        );
+        values.set_real(Var::MeanSpeed.vr(), c.mean_speed);
+        values.set_real(Var::Distance.vr(), c.distance);
+        values.set_integer(Var::Target.vr(), self.pilot.target as i32 + 1);
+        values.set_boolean(Var::Done.vr(), self.pilot.done());
+    }
+
+    /// The autopilot inside (for tests).
+    pub fn autopilot(&self) -> &Autopilot {
+        &self.pilot
+    }
+}
+
+/// Tolerance on reaching a control instant, relative to the period: a
+/// master's accumulated time (0.1 + 0.1 + 0.1 = 0.30000000000000004) still
+/// lands on it.
+const INSTANT_TOLERANCE: f64 = 1e-9;
+
+impl Slave for ControllerSlave {
+    fn info() -> &'static ModelInfo {
+        &MODEL_INFO
+    }
+
+    fn initialize(values: &mut Values, start_time: f64) -> Result<Self, String> {
+        let gains = gains_from(values);
+        if gains.tbf_min > gains.tbf_max {
+            return Err(format!(
+                "tbf_min = {} Hz exceeds tbf_max = {} Hz",
+                gains.tbf_min, gains.tbf_max
+            ));
+        }
+        let radius = values.real(Var::Radius.vr());
+        let speed = values.real(Var::SpeedSetpoint.vr());
+        let slave = ControllerSlave {
+            pilot: Autopilot::new(gains, radius, &route_from(values), speed),
+            next_update: start_time + gains.period,
+        };
+        slave.write_outputs(values);
+        Ok(slave)
+    }
+
+    fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), StepError> {
+        let r = |v: Var| values.real(v.vr());
+        self.pilot.record(t, r(Var::X), r(Var::Y), r(Var::Yaw));
+        let period = self.pilot.gains.period;
+        if t >= self.next_update - INSTANT_TOLERANCE * period {
+            self.pilot.update(r(Var::SpeedSetpoint));
+            // The next instant after t on the grid start + k period.
+            while self.next_update <= t + INSTANT_TOLERANCE * period {
+                self.next_update += period;
+            }
+        }
+        let _ = h;
+        self.write_outputs(values);
+        Ok(())
+    }
+
+    fn serialize(&self, out: &mut Vec<u8>) {
+        let p = &self.pilot;
+        let mut f = |v: f64| out.extend_from_slice(&v.to_bits().to_le_bytes());
+        f(self.next_update);
+        f(p.integral);
+        f(p.command.tbf);
+        f(p.command.tail_offset);
+        f(p.command.heading_setpoint);
+        f(p.command.mean_speed);
+        f(p.command.distance);
+        f(p.last_raw_yaw);
+        f(p.target as f64);
+        f(p.window.len() as f64);
+        for s in &p.window {
+            f(s.t);
+            f(s.x);
+            f(s.y);
+            f(s.yaw);
+        }
+    }
+
+    fn deserialize(bytes: &[u8], values: &Values) -> Result<Self, String> {
+        if bytes.len() % 8 != 0 || bytes.len() < 80 {
+            return Err(format!(
+                "controller state must be 80 + 32 n bytes, got {}",
+                bytes.len()
+            ));
+        }
+        let words: Vec<f64> = bytes
+            .chunks_exact(8)
+            .map(|c| {
+                let mut b = [0u8; 8];
+                b.copy_from_slice(c);
+                f64::from_bits(u64::from_le_bytes(b))
+            })
+            .collect();
+        let gains = gains_from(values);
+        let route = route_from(values);
+        let target = words[8];
+        let len = words[9];
+        if !(target >= 0.0 && target <= route.len() as f64 && target.fract() == 0.0) {
+            return Err(format!("controller state has a bad target {target}"));
+        }
+        if !(len >= 0.0 && len <= WINDOW_CAPACITY as f64 && len.fract() == 0.0)
+            || words.len() != 10 + 4 * len as usize
+        {
+            return Err(format!(
+                "controller state has a bad window length {len} for {} bytes",
+                bytes.len()
+            ));
+        }
+        let mut pilot = Autopilot::new(
+            gains,
+            values.real(Var::Radius.vr()),
+            &route,
+            values.real(Var::SpeedSetpoint.vr()),
+        );
+        pilot.integral = words[1];
+        pilot.command = Command {
+            tbf: words[2],
+            tail_offset: words[3],
+            heading_setpoint: words[4],
+            mean_speed: words[5],
+            distance: words[6],
+        };
+        pilot.last_raw_yaw = words[7];
+        pilot.target = target as usize;
+        for s in words[10..].chunks_exact(4) {
+            pilot.window.push_back(Sample {
+                t: s[0],
+                x: s[1],
+                y: s[2],
+                yaw: s[3],
+            });
+        }
+        Ok(ControllerSlave {
+            pilot,
+            next_update: words[0],
+        })
+    }
+}
