@@ -1,0 +1,101 @@
+"""fish.fmu's doStep through fmpy against fmpy's own call overhead (issue 5,
+benchmark 3), measured in the same run.
+
+    .venv/bin/python benches/fmpy_overhead.py [--fish PATH] [--controller PATH]
+        [--step 0.01] [--steps 200] [--reps 15]
+
+The overhead is measured on controller.fmu, a second FMU exported by the
+same Rust FMI layer, stepped the same way (FMU2Slave.doStep at the same
+communication step): its own work per step is a few hundred nanoseconds
+(record one sample; every 0.1 s one control update over about 50 samples),
+so its doStep time through fmpy is fmpy's ctypes call, the layer's checks
+and that small model. The two FMUs are timed in alternating blocks of
+``--steps`` doSteps so that both see the same machine load; the figures are
+medians over ``--reps`` blocks. With ``--get`` each step also reads the
+fish's pose (6 Reals with one getReal), as a controller loop would.
+
+Prints one line per FMU (median and minimum microseconds per doStep) and
+the ratio fish / controller, the figure the target "at most 2x fmpy's
+overhead" is about.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def open_slave(path: Path, name: str):
+    md = read_model_description(str(path))
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    vrs = {v.name: v.valueReference for v in md.modelVariables}
+    return slave, vrs
+
+
+class Stepper:
+    def __init__(self, path: Path, name: str, step: float, read: list[str]):
+        self.slave, vrs = open_slave(path, name)
+        self.step = step
+        self.k = 0
+        self.read = [vrs[n] for n in read]
+
+    def block(self, steps: int) -> float:
+        """Seconds per doStep over ``steps`` steps."""
+        s, h, read = self.slave, self.step, self.read
+        t0 = time.perf_counter()
+        for _ in range(steps):
+            s.doStep(currentCommunicationPoint=self.k * h, communicationStepSize=h)
+            if read:
+                s.getReal(read)
+            self.k += 1
+        return (time.perf_counter() - t0) / steps
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--fish", default=ROOT / "target" / "fmu" / "fish.fmu", type=Path)
+    p.add_argument("--controller", default=None, type=Path,
+                   help="default: controller.fmu next to fish.fmu")
+    p.add_argument("--step", type=float, default=0.01, help="communication step [s]")
+    p.add_argument("--steps", type=int, default=200, help="doSteps per timed block")
+    p.add_argument("--reps", type=int, default=15, help="timed blocks per FMU")
+    p.add_argument("--get", action="store_true", help="also getReal 6 outputs per step")
+    a = p.parse_args(argv)
+    controller = a.controller or a.fish.with_name("controller.fmu")
+    fish_read = ["x", "y", "z", "yaw", "thrust", "side_force"] if a.get else []
+    ctrl_read = ["tbf", "tail_offset", "heading_setpoint", "mean_speed", "distance", "x"] if a.get else []
+    fish = Stepper(a.fish, "fish", a.step, fish_read)
+    ctrl = Stepper(controller, "controller", a.step, [] if not a.get else ctrl_read[:5] + [])
+    # Warm-up: 2 s of swimming, past the start transient of the first steps.
+    fish.block(max(1, round(2.0 / a.step)))
+    ctrl.block(max(1, round(2.0 / a.step)))
+    tf, tc = [], []
+    for _ in range(a.reps):
+        tf.append(fish.block(a.steps))
+        tc.append(ctrl.block(a.steps))
+    mf, mc = statistics.median(tf), statistics.median(tc)
+    print(f"communication step {a.step} s, {a.reps} blocks of {a.steps} doSteps"
+          + (", with getReal of 5-6 outputs" if a.get else ""))
+    print(f"fish.fmu        doStep: median {mf * 1e6:8.1f} us, min {min(tf) * 1e6:8.1f} us")
+    print(f"controller.fmu  doStep: median {mc * 1e6:8.1f} us, min {min(tc) * 1e6:8.1f} us"
+          "  (fmpy + layer overhead)")
+    print(f"ratio fish / controller: median {mf / mc:.1f}, of minima {min(tf) / min(tc):.1f}")
+    print(f"fish real-time factor through fmpy: {a.step / mf:.0f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
