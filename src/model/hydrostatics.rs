@@ -11,6 +11,8 @@
 
 use nalgebra::{Vector3, Vector6};
 
+use super::kinematics::EulerTrig;
+
 /// Fossen's restoring vector g(eta) of a submerged body about the body
 /// origin CO (Fossen 2021, eq. 4.6), to be placed on the left of
 /// `M nu_dot + C nu + D nu + g(eta) = tau`. With `c = cos`, `s = sin`:
@@ -38,8 +40,19 @@ pub fn gvect(
     r_g: &Vector3<f64>,
     r_b: &Vector3<f64>,
 ) -> Vector6<f64> {
-    let (sth, cth) = theta.sin_cos();
-    let (sphi, cphi) = phi.sin_cos();
+    gvect_of(w, b, &EulerTrig::new(phi, theta, 0.0), r_g, r_b)
+}
+
+/// [`gvect`] from the precomputed sines and cosines of the Euler angles
+/// (yaw unused).
+pub fn gvect_of(
+    w: f64,
+    b: f64,
+    t: &EulerTrig,
+    r_g: &Vector3<f64>,
+    r_b: &Vector3<f64>,
+) -> Vector6<f64> {
+    let (sth, cth, sphi, cphi) = (t.sth, t.cth, t.sphi, t.cphi);
     let net = w - b;
     // First moments of weight and buoyancy about CO [N m].
     let xm = r_g[0] * w - r_b[0] * b;

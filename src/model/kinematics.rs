@@ -58,9 +58,52 @@ pub fn smtrx(a: &Vector3<f64>) -> Matrix3<f64> {
 /// `phi`, `theta`, `psi`: roll, pitch, yaw \[rad\]. J1 is orthonormal with
 /// determinant +1 for all angles (J1^-1 = J1^T).
 pub fn rzyx(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
-    let (sphi, cphi) = phi.sin_cos();
-    let (sth, cth) = theta.sin_cos();
-    let (spsi, cpsi) = psi.sin_cos();
+    rzyx_of(&EulerTrig::new(phi, theta, psi))
+}
+
+/// Sines and cosines of the Euler angles (phi, theta, psi), computed once
+/// and shared by [`rzyx_of`], [`tzyx_of`], [`eta_dot_of`] and the restoring
+/// forces ([`gvect_of`](super::hydrostatics::gvect_of)).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EulerTrig {
+    /// sin and cos of roll phi \[1\].
+    pub sphi: f64,
+    pub cphi: f64,
+    /// sin and cos of pitch theta \[1\].
+    pub sth: f64,
+    pub cth: f64,
+    /// sin and cos of yaw psi \[1\].
+    pub spsi: f64,
+    pub cpsi: f64,
+}
+
+impl EulerTrig {
+    /// The sines and cosines of roll `phi`, pitch `theta` and yaw `psi` \[rad\].
+    pub fn new(phi: f64, theta: f64, psi: f64) -> Self {
+        let (sphi, cphi) = phi.sin_cos();
+        let (sth, cth) = theta.sin_cos();
+        let (spsi, cpsi) = psi.sin_cos();
+        EulerTrig {
+            sphi,
+            cphi,
+            sth,
+            cth,
+            spsi,
+            cpsi,
+        }
+    }
+}
+
+/// [`rzyx`] from precomputed sines and cosines.
+pub fn rzyx_of(t: &EulerTrig) -> Matrix3<f64> {
+    let EulerTrig {
+        sphi,
+        cphi,
+        sth,
+        cth,
+        spsi,
+        cpsi,
+    } = *t;
     Matrix3::new(
         cpsi * cth,
         -spsi * cphi + cpsi * sth * sphi,
@@ -88,11 +131,16 @@ pub fn rzyx(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
 /// about 1e-6 rad of +-90 deg, where J2 does not exist) or when `theta` is not
 /// finite; the model turns this into an error.
 pub fn tzyx(phi: f64, theta: f64) -> Option<Matrix3<f64>> {
-    let (sth, cth) = theta.sin_cos();
+    tzyx_of(&EulerTrig::new(phi, theta, 0.0))
+}
+
+/// [`tzyx`] from precomputed sines and cosines (the yaw terms are unused).
+pub fn tzyx_of(t: &EulerTrig) -> Option<Matrix3<f64>> {
+    let (sth, cth) = (t.sth, t.cth);
     if cth.is_nan() || cth.abs() < PITCH_SINGULARITY_MARGIN {
         return None;
     }
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = (t.sphi, t.cphi);
     let tth = sth / cth;
     Some(Matrix3::new(
         1.0,
@@ -113,9 +161,13 @@ pub fn tzyx(phi: f64, theta: f64) -> Option<Matrix3<f64>> {
 ///
 /// Returns `None` at the pitch singularity (see [`tzyx`]).
 pub fn eta_dot(eta: &Vector6<f64>, nu: &Vector6<f64>) -> Option<Vector6<f64>> {
-    let (phi, theta, psi) = (eta[3], eta[4], eta[5]);
-    let j2 = tzyx(phi, theta)?;
-    let p_dot = rzyx(phi, theta, psi) * nu.fixed_rows::<3>(0);
+    eta_dot_of(&EulerTrig::new(eta[3], eta[4], eta[5]), nu)
+}
+
+/// [`eta_dot`] from the precomputed sines and cosines of eta's Euler angles.
+pub fn eta_dot_of(t: &EulerTrig, nu: &Vector6<f64>) -> Option<Vector6<f64>> {
+    let j2 = tzyx_of(t)?;
+    let p_dot = rzyx_of(t) * nu.fixed_rows::<3>(0);
     let theta_dot = j2 * nu.fixed_rows::<3>(3);
     let mut out = Vector6::zeros();
     out.fixed_rows_mut::<3>(0).copy_from(&p_dot);
