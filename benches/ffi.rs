@@ -14,8 +14,11 @@
 //! - the same per CPU second of the measuring thread (from
 //!   /proc/thread-self/schedstat), which a shared, loaded machine disturbs
 //!   less than wall time;
+//! - the same for one instance with the parameter `internal_step` at 2, 5
+//!   and 10 ms (10 ms communication steps), for the step-size trade-off;
 //! - the speed-up of 2 threads (one instance each, no shared state) against
-//!   1 thread doing the same work.
+//!   1 thread doing the same work, and the threads' CPU time per wall time
+//!   of the 2-thread run (near 2 only if the machine gave both a core).
 //!
 //! Run: `cargo bench --bench ffi`.
 
@@ -91,6 +94,12 @@ struct Fmu {
 
 impl Fmu {
     fn new(name: &str) -> Fmu {
+        Fmu::with_internal_step(name, None)
+    }
+
+    /// An instance whose parameter `internal_step` \[s\] is set in
+    /// initialization mode (None: the default, 1 ms).
+    fn with_internal_step(name: &str, internal_step: Option<f64>) -> Fmu {
         let cb = callbacks();
         let name = CString::new(name).expect("no NUL in the name");
         let g = CString::new(guid(&fish::slave::MODEL_INFO)).expect("no NUL in the GUID");
@@ -112,6 +121,10 @@ impl Fmu {
         unsafe {
             assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
             assert_eq!(fmi2EnterInitializationMode(c), OK);
+            if let Some(dt) = internal_step {
+                let vr = fish::slave::Var::InternalStep.vr();
+                assert_eq!(fmi2SetReal(c, &vr, 1, &dt), OK);
+            }
             assert_eq!(fmi2ExitInitializationMode(c), OK);
         }
         Fmu { c, t: 0.0 }
@@ -167,10 +180,17 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 /// Real-time factors (wall, CPU) of `instances` instances stepped in turn,
 /// medians over `reps` runs of `steps` steps of `h` each (after one warm-up
-/// run of the same length on the same instances).
-fn real_time_factor(instances: usize, h: f64, steps: usize, reps: usize) -> (f64, f64) {
+/// run of the same length on the same instances), with the parameter
+/// `internal_step` set to `dt` (None: the default).
+fn real_time_factor(
+    instances: usize,
+    h: f64,
+    steps: usize,
+    reps: usize,
+    dt: Option<f64>,
+) -> (f64, f64) {
     let mut fmus: Vec<Fmu> = (0..instances)
-        .map(|k| Fmu::new(&format!("fish{k}")))
+        .map(|k| Fmu::with_internal_step(&format!("fish{k}"), dt))
         .collect();
     run(&mut fmus, h, steps);
     let simulated = instances as f64 * steps as f64 * h;
@@ -222,26 +242,44 @@ fn main() {
     let scale = if full { 1 } else { 20 };
     println!("fish.fmu through the C ABI, default inputs and parameters");
     println!("instances  step   steps/inst  RTF(wall)  RTF(thread CPU)  [medians]");
+    // 30 s simulated per instance and run in the 1 and 10 instance cases
+    // (about 0.2 s at RTF 150): long against the 4 ms granularity of the
+    // thread CPU clock on this machine and against scheduler noise.
     let cases: [(usize, f64, usize, usize); 6] = [
-        (1, 0.001, 2000, 7),
-        (1, 0.01, 200, 7),
-        (10, 0.001, 200, 5),
-        (10, 0.01, 20, 5),
-        (1000, 0.001, 5, 3),
-        (1000, 0.01, 2, 3),
+        (1, 0.001, 30_000, 7),
+        (1, 0.01, 3000, 7),
+        (10, 0.001, 3000, 5),
+        (10, 0.01, 300, 5),
+        (1000, 0.001, 30, 3),
+        (1000, 0.01, 3, 3),
     ];
     for (instances, h, steps, reps) in cases {
         let steps = (steps / scale).max(1);
-        let (wall, cpu) = real_time_factor(instances, h, steps, reps);
+        let (wall, cpu) = real_time_factor(instances, h, steps, reps, None);
         println!(
             "{instances:>9}  {:>3} ms  {steps:>10}  {wall:>9.1}  {cpu:>15.1}",
             h * 1e3
         );
     }
-    // 1500 steps of 10 ms: about 0.3 s per run on an idle core, long
-    // against scheduler and thread start-up jitter (300 steps, 65 ms, was
-    // too short to be meaningful).
-    let steps = 1500 / scale;
+    // One instance with a larger internal step (the parameter), for the
+    // step-size trade-off in BENCHMARKS.md; the default above is 1 ms.
+    println!("internal_step  step   steps  RTF(wall)  RTF(thread CPU)  [1 instance, medians]");
+    for dt in [0.002, 0.005, 0.01] {
+        // 100 s simulated per run.
+        for (h, steps) in [(0.01, 10_000)] {
+            let steps = (steps / scale).max(1);
+            let (wall, cpu) = real_time_factor(1, h, steps, 7, Some(dt));
+            println!(
+                "{:>10} ms  {:>3} ms  {steps:>6}  {wall:>9.1}  {cpu:>15.1}",
+                dt * 1e3,
+                h * 1e3
+            );
+        }
+    }
+    // 3000 steps of 10 ms: about 0.2 s per run on an idle core, long
+    // against scheduler and thread start-up jitter (300 steps, 65 ms before
+    // the model was made faster, was too short to be meaningful).
+    let steps = 3000 / scale;
     let reps = 7;
     let mut speedups = Vec::new();
     let mut one = Vec::new();

@@ -7,15 +7,19 @@
 //! how far the fish has swum).
 //!
 //! - `internal_step`: `Fish::advance` by exactly one internal step
-//!   (`Params::internal_step` = 1 ms): 4 RK4 derivative evaluations plus the
-//!   one evaluation that refreshes the outputs at the end of an advance.
-//! - `advance_10ms`: `Fish::advance` by 10 ms: 10 internal steps, 41
-//!   evaluations.
+//!   (`Params::internal_step` = 1 ms): 4 RK4 stages and the evaluation that
+//!   refreshes the outputs at the end of an advance; the first stage
+//!   repeats the previous refresh (same state and inputs) and is taken from
+//!   the model's memo, so 4 derivative evaluations are computed.
+//! - `advance_10ms`: `Fish::advance` by 10 ms: 10 internal steps, 40
+//!   computed evaluations (41 before the memo).
 //! - `evaluation`: `Fish::refresh_outputs`, one derivative evaluation with
 //!   the outputs recorded (the unit the floor in BENCHMARKS.md counts).
 //!
 //! each for the paper's fish and for uniform tails of n = 2, 4, 8, 16, 32
-//! links (`Link::uniform_tail`), so that the growth with n is visible.
+//! links (`Link::uniform_tail`), so that the growth with n is visible; and
+//! `paper_fish_internal_step/advance_10ms/<ms>`: the paper's fish advanced
+//! by 10 ms with internal steps of 2, 5 and 10 ms.
 //!
 //! Run: `cargo bench --bench model -- --warm-up-time 1 --measurement-time 3`.
 
@@ -72,6 +76,24 @@ fn defaults(c: &mut Criterion) {
     g.finish();
 }
 
+/// The paper's fish advanced by 10 ms with larger internal steps (the
+/// parameter `internal_step`; the default is 1 ms): the cost side of the
+/// step-size study in BENCHMARKS.md.
+fn internal_steps(c: &mut Criterion) {
+    let mut g = c.benchmark_group("paper_fish_internal_step");
+    for dt_ms in [2u32, 5, 10] {
+        let params = Params {
+            internal_step: f64::from(dt_ms) * 1e-3,
+            ..Params::DEFAULT
+        };
+        let mut fish = settled(Fish::new(params));
+        g.bench_with_input(BenchmarkId::new("advance_10ms", dt_ms), &dt_ms, |b, _| {
+            b.iter(|| advance(&mut fish, 0.01))
+        });
+    }
+    g.finish();
+}
+
 fn links(c: &mut Criterion) {
     let dt = Params::DEFAULT.internal_step;
     let mut g = c.benchmark_group("uniform_tail");
@@ -95,5 +117,5 @@ fn links(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, defaults, links);
+criterion_group!(benches, defaults, internal_steps, links);
 criterion_main!(benches);
