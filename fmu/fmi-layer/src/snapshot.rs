@@ -28,15 +28,19 @@
 //! present u64 length + the bytes of [`Slave::serialize`]).
 //!
 //! Reading checks the magic, version, GUID, lengths, checksum, every enum
-//! and flag, the variable count, UTF-8 and that the payload is used up:
-//! any mismatch is an error, never undefined behaviour. Bytes after the
+//! and flag (an absent optional time must have the bits 0), the variable
+//! count, UTF-8, that every input and parameter holds a value a set call
+//! would accept (finite, within [min, max], [`Slave::check_real`]), that
+//! only inputs carry a (finite) derivative, and that the payload is used
+//! up: any mismatch is an error, never undefined behaviour, and every state
+//! that is read serializes back to the same bytes. Bytes after the
 //! checksum are ignored, because FMI 2.0 lets the buffer given to
 //! fmi2SerializeFMUstate be larger than the size the FMU asked for.
 
 use super::logging::Status;
 use super::machine::State;
 use super::slave::{Slave, Values};
-use super::variables::{ModelInfo, VarType};
+use super::variables::{Causality, ModelInfo, VarType, Variable};
 
 /// The first 8 bytes of a serialized FMU state.
 pub const MAGIC: [u8; 8] = *b"FMI2SNAP";
@@ -169,7 +173,7 @@ impl<S: Slave> Snapshot<S> {
         let last_successful_time = p.f64("last successful time")?;
         let tolerance = p.opt_f64("tolerance")?;
         let stop_time = p.opt_f64("stop time")?;
-        let values = read_values(&mut p, info)?;
+        let values = read_values::<S>(&mut p, info)?;
         let slave = match p.u8("model flag")? {
             0 => None,
             1 => {
@@ -232,7 +236,7 @@ fn write_values(p: &mut Vec<u8>, info: &ModelInfo, values: &Values) {
     }
 }
 
-fn read_values(p: &mut Reader<'_>, info: &ModelInfo) -> Result<Values, String> {
+fn read_values<S: Slave>(p: &mut Reader<'_>, info: &ModelInfo) -> Result<Values, String> {
     let n = p.u32("variable count")? as usize;
     if n != info.variables.len() {
         return Err(format!(
@@ -243,8 +247,16 @@ fn read_values(p: &mut Reader<'_>, info: &ModelInfo) -> Result<Values, String> {
     let mut values = Values::at_start(info);
     for (vr, v) in (0u32..).zip(info.variables) {
         match v.var_type {
-            VarType::Real => values.set_real(vr, p.f64(v.name)?),
-            VarType::Integer => values.set_integer(vr, p.i32(v.name)?),
+            VarType::Real => {
+                let x = p.f64(v.name)?;
+                check_settable_value::<S>(vr, v, x)?;
+                values.set_real(vr, x);
+            }
+            VarType::Integer => {
+                let x = p.i32(v.name)?;
+                check_settable_value::<S>(vr, v, f64::from(x))?;
+                values.set_integer(vr, x);
+            }
             VarType::Boolean => match p.u8(v.name)? {
                 0 => values.set_boolean(vr, false),
                 1 => values.set_boolean(vr, true),
@@ -260,10 +272,46 @@ fn read_values(p: &mut Reader<'_>, info: &ModelInfo) -> Result<Values, String> {
     }
     for (vr, v) in (0u32..).zip(info.variables) {
         if v.var_type == VarType::Real {
-            values.set_real_derivative(vr, p.f64(v.name)?);
+            let d = p.f64(v.name)?;
+            // fmi2SetRealInputDerivatives accepts finite derivatives of
+            // inputs only; every other derivative stays 0.
+            if !(d.is_finite() && (d == 0.0 || v.causality == Causality::Input)) {
+                return Err(format!(
+                    "serialized state has the derivative {d:?} for {}, which cannot have it",
+                    v.name
+                ));
+            }
+            values.set_real_derivative(vr, d);
         }
     }
     Ok(values)
+}
+
+/// A value of an input or parameter in a serialized state must be one that
+/// fmi2SetXXX would have accepted (finite, within [min, max], accepted by
+/// [`Slave::check_real`]): the model is built from these values, and a
+/// forged or damaged state must not get what a set call cannot (an internal
+/// step of 1e-300 s, a NaN input). Outputs and other calculated values are
+/// the model's own and are not checked.
+fn check_settable_value<S: Slave>(vr: u32, v: &Variable, x: f64) -> Result<(), String> {
+    if !matches!(v.causality, Causality::Input | Causality::Parameter) {
+        return Ok(());
+    }
+    let in_range =
+        x.is_finite() && v.min.is_none_or(|min| x >= min) && v.max.is_none_or(|max| x <= max);
+    if !in_range {
+        return Err(format!(
+            "serialized state has {} = {x:?}, outside its range [{}, {}] or not finite",
+            v.name,
+            v.min.unwrap_or(f64::NEG_INFINITY),
+            v.max.unwrap_or(f64::INFINITY)
+        ));
+    }
+    if v.var_type == VarType::Real {
+        S::check_real(vr, x)
+            .map_err(|e| format!("serialized state has {} = {x:?}: {e}", v.name))?;
+    }
+    Ok(())
 }
 
 /// Bounds-checked little-endian reading.
@@ -322,7 +370,13 @@ impl<'a> Reader<'a> {
         let flag = self.u8(what)?;
         let x = self.f64(what)?;
         match flag {
-            0 => Ok(None),
+            // One encoding of "absent" (bits 0), so that every state that
+            // is read serializes back to the same bytes.
+            0 if x.to_bits() == 0 => Ok(None),
+            0 => Err(format!(
+                "serialized {what} is absent but has the bits {:#x}",
+                x.to_bits()
+            )),
             1 => Ok(Some(x)),
             _ => Err(format!("serialized {what} has an invalid flag {flag}")),
         }

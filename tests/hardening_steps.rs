@@ -1,0 +1,163 @@
+//! Step sizes (issue 6, item 7): every communication step from 1e-9 s to
+//! 10 s works; a long step is subdivided on the internal RK4 grid, so it
+//! equals the same interval in short steps (bitwise when the short steps
+//! end on grid points, within the integrator's own discretization error
+//! otherwise); a step too long to compute is discarded at once instead of
+//! hanging the importer. Through the C ABI (`fish::exports`).
+
+#![cfg(all(
+    target_os = "linux",
+    any(target_arch = "x86_64", target_arch = "aarch64")
+))]
+
+#[path = "fuzz/driver.rs"]
+mod driver;
+
+use driver::{Fmu, Kind, check_call};
+use fish::fmi::fmi_sys::fmi2::*;
+use fish::slave::{MAX_INTERNAL_STEPS, Var};
+
+const OK: fmi2Status = fmi2Status_fmi2OK;
+const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
+
+fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+#[test]
+fn every_step_size_from_a_nanosecond_to_ten_seconds_works() {
+    let sizes = [1e-9, 1e-7, 1e-5, 1e-3, 0.0123, 0.1, 1.0, 10.0];
+    for h in sizes {
+        let f = Fmu::new();
+        f.init();
+        assert_eq!(f.step(0.0, h), OK, "h = {h}: {:?}", f.messages());
+        assert_eq!(f.time(), h, "the instance's time is t + h");
+        assert!(f.outputs().iter().all(|y| y.is_finite()), "h = {h}");
+    }
+    // All of them in turn on one instance, each from where the last ended.
+    let f = Fmu::new();
+    f.init();
+    let mut t = 0.0;
+    for h in sizes.iter().chain(sizes.iter().rev()) {
+        assert_eq!(f.step(t, *h), OK, "h = {h} at t = {t}: {:?}", f.messages());
+        t += h;
+        assert!(f.outputs().iter().all(|y| y.is_finite()));
+    }
+    assert_eq!(f.time(), t);
+}
+
+/// The fish after swimming 10 s in communication steps `h` (the master
+/// computes t = k h, or sums t += h when `accumulate`), and its outputs.
+fn swim_10s(h: f64, accumulate: bool, internal_step: Option<f64>) -> Vec<f64> {
+    let f = Fmu::new();
+    if let Some(dt) = internal_step {
+        assert_eq!(f.set_real(&[Var::InternalStep.vr()], &[dt]), OK);
+    }
+    f.init();
+    let n = (10.0 / h).round() as usize;
+    let mut t = 0.0;
+    for k in 0..n {
+        let t_k = if accumulate { t } else { k as f64 * h };
+        let len = if k + 1 == n { 10.0 - t_k } else { h };
+        assert_eq!(f.step(t_k, len), OK, "{:?}", f.messages());
+        t = t_k + len;
+    }
+    f.outputs()
+}
+
+#[test]
+fn a_ten_second_step_equals_the_same_interval_in_short_steps() {
+    let long = swim_10s(10.0, false, None);
+    // The fish moves: the comparison is not between two resting fish.
+    let at = |v: Var| {
+        driver::output_vrs()
+            .iter()
+            .position(|&vr| vr == v.vr())
+            .expect("an output")
+    };
+    let speed = long[at(Var::Speed)];
+    assert!(speed > 0.01, "swimming at {speed} m/s after 10 s");
+    // Short steps ending on the 1 ms grid (10 ms, 1 ms), whether the
+    // master computes k h or accumulates t += h: the integrator takes the
+    // same internal steps (it snaps times within 1e-9 dt of a grid point to
+    // it), so the result is bitwise the same (src/model/integrator.rs,
+    // "Grid alignment").
+    for (h, acc) in [(0.01, false), (0.01, true), (0.001, true), (0.25, true)] {
+        assert_eq!(
+            bits(&swim_10s(h, acc, None)),
+            bits(&long),
+            "10 s in steps of {h} (accumulated: {acc})"
+        );
+    }
+    // Steps off the grid (0.0123 s: 813 of them end between grid points)
+    // each add one partial internal step; the difference to the unsplit
+    // run is of the order of RK4's local error at those splits, far below
+    // the global discretization error of the run itself. That error is
+    // estimated by Richardson extrapolation from a run at half the
+    // internal step: e ~ |y(dt) - y(dt/2)| 16/15 (RK4 is 4th order).
+    let split = swim_10s(0.0123, true, None);
+    let half = swim_10s(10.0, false, Some(0.0005));
+    for (k, vr) in driver::output_vrs().into_iter().enumerate() {
+        let name = fish::slave::MODEL_INFO.variables[vr as usize].name;
+        let e = (long[k] - half[k]).abs() * 16.0 / 15.0;
+        let d = (split[k] - long[k]).abs();
+        // A floor of a few ulps for outputs that the discretization leaves
+        // (nearly) untouched.
+        let floor = 64.0 * f64::EPSILON * long[k].abs().max(1e-300);
+        assert!(
+            d <= e + floor,
+            "{name}: split differs by {d:e}, discretization error {e:e}"
+        );
+    }
+}
+
+#[test]
+fn a_step_too_long_to_compute_is_discarded_at_once_and_changes_nothing() {
+    let f = Fmu::new();
+    f.init();
+    assert_eq!(f.step(0.0, 0.01), OK);
+    let dt = f.real(Var::InternalStep.vr());
+    // Just over the limit, absurdly long, and the largest finite step.
+    for h in [
+        (MAX_INTERNAL_STEPS as f64 * dt) * (1.0 + 1e-9),
+        1e12,
+        1e300,
+        f64::MAX,
+    ] {
+        let before = f.state();
+        let start = std::time::Instant::now();
+        let st = f.step(0.01, h);
+        let after = f.state();
+        assert_eq!(st, DISCARD, "h = {h:e}");
+        // Before this limit, such a step ran 1e15 internal steps and more:
+        // the importer hung. Now it is refused before any work.
+        assert!(
+            start.elapsed().as_secs_f64() < 1.0,
+            "h = {h:e} took {:?}",
+            start.elapsed()
+        );
+        assert!(f.logged("split it"), "{:?}", f.messages());
+        check_call("fmi2DoStep", Kind::Step, st, &before, &after);
+        // A discarded step leaves StepFailed; the saved state brings the
+        // instance back (the state from before the step).
+        assert_eq!(f.restore(&before.bytes), (OK, OK));
+    }
+    assert_eq!(f.step(0.01, 0.01), OK, "the instance goes on");
+}
+
+#[test]
+fn far_start_times_step_without_hanging() {
+    // At t = 1e15 s the ulp of t is 0.125 s, coarser than the 1 ms grid;
+    // at 1e300 s, t + h == t for any short step. Both must return.
+    for start in [1e15, -1e15, 1e300] {
+        let f = Fmu::new();
+        f.init_at(start);
+        assert_eq!(
+            f.step(start, 1.0),
+            OK,
+            "start {start:e}: {:?}",
+            f.messages()
+        );
+        assert!(f.outputs().iter().all(|y| y.is_finite()));
+    }
+}
