@@ -264,17 +264,16 @@ fn main() {
     // One instance with a larger internal step (the parameter), for the
     // step-size trade-off in BENCHMARKS.md; the default above is 1 ms.
     println!("internal_step  step   steps  RTF(wall)  RTF(thread CPU)  [1 instance, medians]");
+    // 10 ms communication steps, 100 s simulated per run.
+    let h = 0.01;
+    let steps = (10_000 / scale).max(1);
     for dt in [0.002, 0.005, 0.01] {
-        // 100 s simulated per run.
-        for (h, steps) in [(0.01, 10_000)] {
-            let steps = (steps / scale).max(1);
-            let (wall, cpu) = real_time_factor(1, h, steps, 7, Some(dt));
-            println!(
-                "{:>10} ms  {:>3} ms  {steps:>6}  {wall:>9.1}  {cpu:>15.1}",
-                dt * 1e3,
-                h * 1e3
-            );
-        }
+        let (wall, cpu) = real_time_factor(1, h, steps, 7, Some(dt));
+        println!(
+            "{:>10} ms  {:>3} ms  {steps:>6}  {wall:>9.1}  {cpu:>15.1}",
+            dt * 1e3,
+            h * 1e3
+        );
     }
     // 3000 steps of 10 ms: about 0.2 s per run on an idle core, long
     // against scheduler and thread start-up jitter (300 steps, 65 ms before
