@@ -502,7 +502,8 @@ impl Slave for FishSlave {
     fn do_step(&mut self, values: &mut Values, _t: f64, h: f64) -> Result<(), StepError> {
         let dt = self.fish.params().internal_step;
         let steps = h / dt;
-        if !(steps <= MAX_INTERNAL_STEPS as f64) {
+        // NaN (from a NaN h, which the layer refuses anyway) counts as too many.
+        if steps.is_nan() || steps > MAX_INTERNAL_STEPS as f64 {
             return Err(StepError::Discard(format!(
                 "a step of {h:?} s needs {steps:.3e} internal steps of {dt:?} s, more than \
                  the {MAX_INTERNAL_STEPS} one fmi2DoStep may take: split it"

@@ -455,8 +455,8 @@ impl<'a> Input<'a> {
         Some(match sel % 8 {
             0 => min,
             1 => max,
-            2 => min.next_down(),
-            3 => max.next_up(),
+            2 => next_down(min),
+            3 => next_up(max),
             4 | 5 => min + (max - min) * f64::from(self.u8()?) / 255.0,
             _ => self.real()?,
         })
@@ -492,6 +492,23 @@ impl<'a> Input<'a> {
         }
         self.vr()
     }
+}
+
+/// The largest double below finite `x` (`f64::next_down`, stable only
+/// since Rust 1.86, above the crate's rust-version).
+pub fn next_down(x: f64) -> f64 {
+    if x == 0.0 {
+        -f64::from_bits(1)
+    } else if x > 0.0 {
+        f64::from_bits(x.to_bits() - 1)
+    } else {
+        f64::from_bits(x.to_bits() + 1)
+    }
+}
+
+/// The smallest double above finite `x`.
+pub fn next_up(x: f64) -> f64 {
+    -next_down(-x)
 }
 
 fn variable(vr: u32) -> Option<&'static Variable> {
