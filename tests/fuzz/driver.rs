@@ -131,6 +131,25 @@ unsafe extern "C" fn logger(
     }
 }
 
+/// The logger as the C-variadic function it is declared as, for Miri,
+/// which checks that a function is called with the ABI it was defined with
+/// (tests/hardening_miri.rs enables the nightly `c_variadic` feature).
+#[cfg(miri)]
+unsafe extern "C" fn variadic_logger(
+    env: fmi2ComponentEnvironment,
+    instance_name: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    format: fmi2String,
+    mut args: ...
+) {
+    // SAFETY: the layer passes exactly one `char *` after the format "%s".
+    unsafe {
+        let arg = args.next_arg::<*const c_char>();
+        logger(env, instance_name, status, category, format, arg)
+    }
+}
+
 /// The messages logged to an [`Fmu`].
 #[derive(Debug, Default)]
 pub struct Log(pub std::sync::Mutex<Vec<String>>);
@@ -147,6 +166,9 @@ type SixArgLogger = unsafe extern "C" fn(
 /// The callbacks of every instance the driver makes: messages go to `log`
 /// if it is not NULL.
 pub fn callbacks_with(log: *const Log) -> fmi2CallbackFunctions {
+    #[cfg(miri)]
+    let logger = variadic_logger;
+    #[cfg(not(miri))]
     // SAFETY: on x86-64 System V and AArch64 Linux (the targets the tests
     // run on) a variadic call with five fixed arguments and one pointer
     // passes them where a six-argument function reads them; the layer always
