@@ -310,36 +310,10 @@ static UNITS: &[Unit] = &[
     unit("W", base(1, 2, -3, 0, 0)),
 ];
 
-static LOG_CATEGORIES: &[LogCategory] = &[
-    LogCategory {
-        name: "logEvents",
-        description: "Model events: mode changes, clamps and notable physics",
-    },
-    LogCategory {
-        name: "logStatusWarning",
-        description: "Calls that return fmi2Warning",
-    },
-    LogCategory {
-        name: "logStatusDiscard",
-        description: "Calls that return fmi2Discard",
-    },
-    LogCategory {
-        name: "logStatusError",
-        description: "Calls that return fmi2Error",
-    },
-    LogCategory {
-        name: "logStatusFatal",
-        description: "Calls that return fmi2Fatal",
-    },
-    LogCategory {
-        name: "logAll",
-        description: "Every message",
-    },
-    LogCategory {
-        name: "logCalls",
-        description: "A trace of every fmi2 call with its arguments",
-    },
-];
+static LOG_CATEGORIES: &[LogCategory] = fmi_layer::log_categories![LogCategory {
+    name: "logEvents",
+    description: "Model events: mode changes, clamps and notable physics",
+}];
 
 /// The static description of fish.fmu.
 pub static MODEL_INFO: ModelInfo = ModelInfo {

@@ -55,7 +55,8 @@ impl Status {
     }
 
     /// The category a message with this status goes to (FMI 2.0 section
-    /// 2.4.4 suggests these names; the fish declares all of them).
+    /// 2.4.4 suggests these names; a model declares them with
+    /// [`log_categories!`](crate::log_categories)).
     pub const fn category(self) -> &'static str {
         match self {
             Status::Ok => CALLS,
@@ -72,6 +73,63 @@ pub const CALLS: &str = "logCalls";
 
 /// The category that, when enabled, enables every other one.
 pub const ALL: &str = "logAll";
+
+/// The categories this layer logs to: one per status other than fmi2OK,
+/// [`ALL`] and the call trace [`CALLS`]. A model declares them after its
+/// own with [`log_categories!`](crate::log_categories).
+pub const LAYER_CATEGORIES: [LogCategory; 6] = [
+    LogCategory {
+        name: "logStatusWarning",
+        description: "Calls that return fmi2Warning",
+    },
+    LogCategory {
+        name: "logStatusDiscard",
+        description: "Calls that return fmi2Discard",
+    },
+    LogCategory {
+        name: "logStatusError",
+        description: "Calls that return fmi2Error",
+    },
+    LogCategory {
+        name: "logStatusFatal",
+        description: "Calls that return fmi2Fatal",
+    },
+    LogCategory {
+        name: ALL,
+        description: "Every message",
+    },
+    LogCategory {
+        name: CALLS,
+        description: "A trace of every fmi2 call with its arguments",
+    },
+];
+
+/// A model's `LogCategories`: its own categories (if any), then the
+/// layer's [`LAYER_CATEGORIES`], as a `&'static [LogCategory]`.
+///
+/// ```
+/// use fmi_layer::variables::LogCategory;
+/// static CATEGORIES: &[LogCategory] = fmi_layer::log_categories![LogCategory {
+///     name: "logEvents",
+///     description: "Model events",
+/// }];
+/// assert_eq!(CATEGORIES.len(), 7);
+/// assert_eq!(CATEGORIES[6].name, "logCalls");
+/// ```
+#[macro_export]
+macro_rules! log_categories {
+    ($($own:expr),* $(,)?) => {
+        &[
+            $($own,)*
+            $crate::logging::LAYER_CATEGORIES[0],
+            $crate::logging::LAYER_CATEGORIES[1],
+            $crate::logging::LAYER_CATEGORIES[2],
+            $crate::logging::LAYER_CATEGORIES[3],
+            $crate::logging::LAYER_CATEGORIES[4],
+            $crate::logging::LAYER_CATEGORIES[5],
+        ]
+    };
+}
 
 /// Where log messages go. The FMU's sink calls the importer's logger; tests
 /// may record messages instead.

@@ -101,21 +101,7 @@ static LAG_UNITS: &[Unit] = &[Unit {
     display_units: &[],
 }];
 
-const fn category(name: &'static str) -> LogCategory {
-    LogCategory {
-        name,
-        description: name,
-    }
-}
-
-static LAG_CATEGORIES: &[LogCategory] = &[
-    category("logStatusWarning"),
-    category("logStatusDiscard"),
-    category("logStatusError"),
-    category("logStatusFatal"),
-    category("logAll"),
-    category("logCalls"),
-];
+static LAG_CATEGORIES: &[LogCategory] = crate::log_categories![];
 
 /// The lag's static description.
 pub static LAG_INFO: ModelInfo = ModelInfo {
