@@ -113,7 +113,13 @@ fn ten_thousand_instantiate_free_cycles_leak_nothing() {
     for _ in 0..10 {
         one_life();
     }
-    let cycles = 10_000;
+    // 10,000 in release (`cargo test --release`, as CI runs it); fewer in
+    // debug builds, where the fish is 30 to 100 times slower.
+    let cycles = if cfg!(debug_assertions) {
+        1_000
+    } else {
+        10_000
+    };
     // The samples' own memory is allocated before the baseline.
     let mut at = Vec::with_capacity(cycles / 1000);
     let rss0 = rss();
