@@ -815,15 +815,50 @@ impl Head {
                 0.0,
             ],
         };
+        let inertia = head::ellipsoid_inertia(mass, a, b);
+        let added_mass = head::spheroid_added_mass(p.water_density, a, b);
+        // The linear damping terms decay at lambda = D / M_ii (rigid plus
+        // added mass, the head alone: the tail only adds inertia, so this
+        // bounds the fastest decay from above). Explicit RK4 is stable on
+        // the negative real axis for lambda h < 2.785 (Hairer, Norsett and
+        // Wanner, *Solving ODEs I*, sec. IV.2); refuse what would blow up
+        // instead of discarding every step later.
+        const RK4_REAL_LIMIT: f64 = 2.785;
+        let rigid = [mass, mass, mass, inertia[(0, 0)], inertia[(1, 1)]];
+        for (i, (name, d)) in [
+            ("linear_damping", p.linear_damping),
+            ("linear_damping", p.linear_damping),
+            ("linear_damping", p.linear_damping),
+            ("roll_damping", p.roll_damping),
+            ("pitch_damping", p.pitch_damping),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let m_ii = rigid[i] + added_mass[(i, i)];
+            let lambda_h = d / m_ii * p.internal_step;
+            if lambda_h >= RK4_REAL_LIMIT {
+                return Err(ModelError::InvalidParameter(format!(
+                    "{name} = {d} decays at {:.4e} 1/s against an inertia of {m_ii:.4e}: \
+                     with internal_step = {} s the explicit RK4 is unstable \
+                     (stable below {name} = {:.4e} at this step, or internal_step = {:.4e} s \
+                     at this damping)",
+                    d / m_ii,
+                    p.internal_step,
+                    RK4_REAL_LIMIT * m_ii / p.internal_step,
+                    RK4_REAL_LIMIT * m_ii / d
+                )));
+            }
+        }
         Ok(Head {
             a,
             b,
             mass,
             volume,
-            inertia: head::ellipsoid_inertia(mass, a, b),
+            inertia,
             r_g: Vector3::new(0.0, 0.0, p.cg_depth),
             r_b: Vector3::zeros(),
-            added_mass: head::spheroid_added_mass(p.water_density, a, b),
+            added_mass,
             drag,
         })
     }
@@ -1459,6 +1494,49 @@ mod tests {
     fn spd(d: usize, rng: &mut Rng) -> DMatrix<f64> {
         let a = DMatrix::from_fn(d, d, |_, _| rng.next());
         &a * a.transpose() + DMatrix::identity(d, d) * d as f64
+    }
+
+    /// The largest `roll_damping` the model accepts at `internal_step` h,
+    /// by bisection on whether `Fish::new` refuses it.
+    fn roll_damping_limit(h: f64) -> f64 {
+        let accepts = |d: f64| {
+            Fish::new(Params {
+                roll_damping: d,
+                internal_step: h,
+                ..Params::DEFAULT
+            })
+            .is_ok()
+        };
+        let (mut lo, mut hi) = (0.0, 1e6);
+        assert!(accepts(lo) && !accepts(hi));
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if accepts(mid) { lo = mid } else { hi = mid }
+        }
+        lo
+    }
+
+    #[test]
+    fn damping_beyond_rk4_stability_is_refused_and_below_it_swims() {
+        // The bound is 2.785 M_44 / h: halving the step doubles it.
+        let limit = roll_damping_limit(1e-3);
+        let half = roll_damping_limit(5e-4);
+        eprintln!("roll_damping limit: {limit:.4} N m s/rad at 1 ms, {half:.4} at 0.5 ms");
+        assert!((half / limit - 2.0).abs() < 1e-9, "{limit} {half}");
+        // The default (0.02 N m s/rad) is far inside.
+        assert!(limit > 50.0 * Params::DEFAULT.roll_damping, "{limit}");
+        // Just inside the bound the explicit step is stable: 2 s of default
+        // swimming (which rolls the head at the default CG offset) stay
+        // finite and the roll stays below its undamped amplitude bound of
+        // the default run (8.1e-3 rad, tests/physics_rest_symmetry.rs).
+        let mut fish = Fish::new(Params {
+            roll_damping: 0.9 * limit,
+            ..Params::DEFAULT
+        })
+        .expect("inside the bound");
+        fish.advance(&Inputs::DEFAULT, 2.0).expect("stable");
+        let roll = fish.state()[3];
+        assert!(roll.is_finite() && roll.abs() < 8.1e-3, "{roll}");
     }
 
     #[test]
