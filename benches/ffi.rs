@@ -27,63 +27,21 @@
     any(target_arch = "x86_64", target_arch = "aarch64")
 ))]
 
-use std::ffi::{CString, c_char, c_void};
+use std::ffi::CString;
 use std::ptr;
 use std::time::{Duration, Instant};
 
 use fish::exports::*;
 use fish::fmi::guid::guid;
+use fish::fmi::testing;
 use fmi_sys::fmi2::*;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 
-/// The importer's logger; it ignores every message (logging is off). It has
-/// the 5 fixed arguments and the one `char *` of the layer's "%s" format:
-/// on the x86-64 System V and AArch64 Linux conventions a variadic call with
-/// these arguments reaches it unchanged (as in tests/ffi.rs).
-unsafe extern "C" fn logger(
-    _env: fmi2ComponentEnvironment,
-    _instance_name: fmi2String,
-    _status: fmi2Status,
-    _category: fmi2String,
-    _format: fmi2String,
-    _arg: *const c_char,
-) {
-}
-
-type SixArgLogger = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    fmi2Status,
-    fmi2String,
-    fmi2String,
-    *const c_char,
-);
-
+/// The importer's callbacks: logging is off, so the logger ignores every
+/// message.
 fn callbacks() -> fmi2CallbackFunctions {
-    // SAFETY: see `logger`: on the targets this file is built for, a variadic
-    // call passing five fixed arguments and one pointer reaches a
-    // six-argument function with the same arguments.
-    let logger = unsafe {
-        std::mem::transmute::<
-            SixArgLogger,
-            unsafe extern "C" fn(
-                fmi2ComponentEnvironment,
-                fmi2String,
-                fmi2Status,
-                fmi2String,
-                fmi2String,
-                ...
-            ),
-        >(logger)
-    };
-    fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: ptr::null_mut::<c_void>(),
-    }
+    testing::callbacks(testing::quiet_logger, ptr::null_mut())
 }
 
 /// One initialized fish instance at time 0.

@@ -240,74 +240,32 @@ define_variables! {
     }
 }
 
-const fn base(kg: i32, m: i32, s: i32, a: i32, rad: i32) -> BaseUnit {
-    BaseUnit {
-        kg,
-        m,
-        s,
-        a,
-        k: 0,
-        mol: 0,
-        cd: 0,
-        rad,
-    }
-}
-
-const fn unit(name: &'static str, base: BaseUnit) -> Unit {
-    Unit {
-        name,
-        base,
-        display_units: &[],
-    }
-}
-
 static UNITS: &[Unit] = &[
-    unit("Hz", base(0, 0, -1, 0, 0)),
-    unit("m", base(0, 1, 0, 0, 0)),
-    unit("1/m", base(0, -1, 0, 0, 0)),
-    unit("s", base(0, 0, 1, 0, 0)),
-    unit("kg", base(1, 0, 0, 0, 0)),
-    unit("kg/m3", base(1, -3, 0, 0, 0)),
-    unit("kg.m2", base(1, 2, 0, 0, 0)),
-    unit("m/s2", base(0, 1, -2, 0, 0)),
-    Unit {
-        name: "rad",
-        base: base(0, 0, 0, 0, 1),
-        display_units: &[DisplayUnit {
-            name: "deg",
-            factor: 180.0 / std::f64::consts::PI,
-            offset: 0.0,
-        }],
-    },
-    Unit {
-        name: "rad/s",
-        base: base(0, 0, -1, 0, 1),
-        display_units: &[DisplayUnit {
-            name: "deg/s",
-            factor: 180.0 / std::f64::consts::PI,
-            offset: 0.0,
-        }],
-    },
-    Unit {
-        name: "m/s",
-        base: base(0, 1, -1, 0, 0),
-        display_units: &[DisplayUnit {
-            name: "cm/s",
-            factor: 100.0,
-            offset: 0.0,
-        }],
-    },
-    unit("N", base(1, 1, -2, 0, 0)),
-    unit("N.m", base(1, 2, -2, 0, 0)),
-    unit("N.s/m", base(1, 0, -1, 0, 0)),
-    unit("N.m.s/rad", base(1, 2, -1, 0, -1)),
-    unit("N.m/A", base(1, 2, -2, -1, 0)),
-    unit("A", base(0, 0, 0, 1, 0)),
-    unit("V", base(1, 2, -3, -1, 0)),
-    unit("V/rad", base(1, 2, -3, -1, -1)),
-    unit("V.s/rad", base(1, 2, -2, -1, -1)),
-    unit("Ohm", base(1, 2, -3, -2, 0)),
-    unit("W", base(1, 2, -3, 0, 0)),
+    Unit::plain("Hz", BaseUnit::NONE.s(-1)),
+    Unit::plain("m", BaseUnit::NONE.m(1)),
+    Unit::plain("1/m", BaseUnit::NONE.m(-1)),
+    Unit::plain("s", BaseUnit::NONE.s(1)),
+    Unit::plain("kg", BaseUnit::NONE.kg(1)),
+    Unit::plain("kg/m3", BaseUnit::NONE.kg(1).m(-3)),
+    Unit::plain("kg.m2", BaseUnit::NONE.kg(1).m(2)),
+    Unit::plain("m/s2", BaseUnit::NONE.m(1).s(-2)),
+    Unit::plain("rad", BaseUnit::NONE.rad(1))
+        .displayed_as(&[DisplayUnit::scaled("deg", 180.0 / std::f64::consts::PI)]),
+    Unit::plain("rad/s", BaseUnit::NONE.s(-1).rad(1))
+        .displayed_as(&[DisplayUnit::scaled("deg/s", 180.0 / std::f64::consts::PI)]),
+    Unit::plain("m/s", BaseUnit::NONE.m(1).s(-1))
+        .displayed_as(&[DisplayUnit::scaled("cm/s", 100.0)]),
+    Unit::plain("N", BaseUnit::NONE.kg(1).m(1).s(-2)),
+    Unit::plain("N.m", BaseUnit::NONE.kg(1).m(2).s(-2)),
+    Unit::plain("N.s/m", BaseUnit::NONE.kg(1).s(-1)),
+    Unit::plain("N.m.s/rad", BaseUnit::NONE.kg(1).m(2).s(-1).rad(-1)),
+    Unit::plain("N.m/A", BaseUnit::NONE.kg(1).m(2).s(-2).a(-1)),
+    Unit::plain("A", BaseUnit::NONE.a(1)),
+    Unit::plain("V", BaseUnit::NONE.kg(1).m(2).s(-3).a(-1)),
+    Unit::plain("V/rad", BaseUnit::NONE.kg(1).m(2).s(-3).a(-1).rad(-1)),
+    Unit::plain("V.s/rad", BaseUnit::NONE.kg(1).m(2).s(-2).a(-1).rad(-1)),
+    Unit::plain("Ohm", BaseUnit::NONE.kg(1).m(2).s(-3).a(-2)),
+    Unit::plain("W", BaseUnit::NONE.kg(1).m(2).s(-3)),
 ];
 
 static LOG_CATEGORIES: &[LogCategory] = fmi_layer::log_categories![LogCategory {

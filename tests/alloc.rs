@@ -18,11 +18,12 @@
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::ffi::{CString, c_char};
+use std::ffi::CString;
 use std::ptr;
 
 use fish::exports::*;
 use fish::fmi::guid::guid;
+use fish::fmi::testing;
 use fmi_sys::fmi2::*;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
@@ -125,49 +126,9 @@ fn counting<R>(f: impl FnOnce() -> R) -> (R, Heap) {
 
 // ---- the importer side (as in tests/ffi.rs) --------------------------------
 
-/// A logger that ignores messages; 6 fixed arguments for the layer's "%s"
-/// format (on these targets a variadic call with them reaches it unchanged).
-unsafe extern "C" fn logger(
-    _env: fmi2ComponentEnvironment,
-    _instance_name: fmi2String,
-    _status: fmi2Status,
-    _category: fmi2String,
-    _format: fmi2String,
-    _arg: *const c_char,
-) {
-}
-
-type SixArgLogger = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    fmi2Status,
-    fmi2String,
-    fmi2String,
-    *const c_char,
-);
-
+/// The importer's callbacks, with a logger that ignores messages.
 fn callbacks() -> fmi2CallbackFunctions {
-    // SAFETY: see `logger`.
-    let logger = unsafe {
-        std::mem::transmute::<
-            SixArgLogger,
-            unsafe extern "C" fn(
-                fmi2ComponentEnvironment,
-                fmi2String,
-                fmi2Status,
-                fmi2String,
-                fmi2String,
-                ...
-            ),
-        >(logger)
-    };
-    fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: ptr::null_mut(),
-    }
+    testing::callbacks(testing::quiet_logger, ptr::null_mut())
 }
 
 /// Instantiates, sets up and initializes a fish at t = 0 (the strings are

@@ -27,7 +27,7 @@ use fish::fmi::ffi;
 use fish::fmi::guid::guid;
 use fish::fmi::machine::{Call, State};
 use fish::fmi::slave::Slave;
-use fish::fmi::testing::{LAG_INFO, Lag, LagVar, lag_exact};
+use fish::fmi::testing::{self, LAG_INFO, Lag, LagVar, lag_exact};
 use fmi_sys::fmi2::*;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
@@ -108,39 +108,8 @@ unsafe extern "C" fn logger(
         .push(msg);
 }
 
-type SixArgLogger = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    fmi2Status,
-    fmi2String,
-    fmi2String,
-    *const c_char,
-);
-
 fn callbacks(env: *const Env) -> fmi2CallbackFunctions {
-    // SAFETY: see the file comment: on the targets this file is built for, a
-    // variadic call passing five fixed arguments and one pointer reaches a
-    // six-argument function with the same arguments.
-    let logger = unsafe {
-        std::mem::transmute::<
-            SixArgLogger,
-            unsafe extern "C" fn(
-                fmi2ComponentEnvironment,
-                fmi2String,
-                fmi2Status,
-                fmi2String,
-                fmi2String,
-                ...
-            ),
-        >(logger)
-    };
-    fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: env as *mut c_void,
-    }
+    testing::callbacks(logger, env as *mut c_void)
 }
 
 // ---- a thin importer over the generic C functions -------------------------

@@ -197,19 +197,8 @@ fn signed_square_moments(alpha: f64, beta: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::test_support::Rng;
     use std::f64::consts::PI;
-
-    /// Deterministic pseudo-random numbers in [-1, 1) (xorshift64*).
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            let x = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-            (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-        }
-    }
 
     /// A head of the seed robot's size, quadratic drag only.
     fn quadratic_only() -> HeadDrag {

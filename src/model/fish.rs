@@ -1476,18 +1476,7 @@ fn record_outputs(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Deterministic pseudo-random numbers in [-1, 1) (xorshift64*).
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            let x = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-            (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-        }
-    }
+    use crate::model::test_support::Rng;
 
     /// M = A A^T + d I with A uniform in [-1, 1): symmetric positive definite
     /// with eigenvalues in [d, d + |A|^2] <= [d, d + d^2], so cond(M) <= 1 + d.

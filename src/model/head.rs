@@ -255,21 +255,7 @@ pub fn coriolis_force(mass: &Matrix6<f64>, nu: &Vector6<f64>) -> Vector6<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Deterministic pseudo-random numbers in [-1, 1) (xorshift64*).
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            let x = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-            (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-        }
-        fn vec6(&mut self) -> Vector6<f64> {
-            Vector6::from_fn(|_, _| self.next())
-        }
-    }
+    use crate::model::test_support::Rng;
 
     /// A head like the seed robot's: 4.5 kg class spheroid, CG 1 cm below
     /// and 2 mm behind the centre.

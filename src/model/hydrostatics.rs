@@ -72,19 +72,8 @@ pub fn gvect_of(
 mod tests {
     use super::*;
     use crate::model::kinematics::rzyx;
+    use crate::model::test_support::Rng;
     use std::f64::consts::PI;
-
-    /// Deterministic pseudo-random numbers in [-1, 1) (xorshift64*).
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            let x = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-            (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-        }
-    }
 
     /// Weight of the seed robot, 4.5 kg [N].
     const W: f64 = 4.5 * 9.81;

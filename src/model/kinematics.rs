@@ -178,21 +178,9 @@ pub fn eta_dot_of(t: &EulerTrig, nu: &Vector6<f64>) -> Option<Vector6<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::test_support::Rng;
     use nalgebra::Rotation3;
     use std::f64::consts::{FRAC_PI_2, PI};
-
-    /// Deterministic pseudo-random numbers in [-1, 1) (xorshift64*), so the
-    /// tests sample many angles without a dependency.
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            let x = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-            (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-        }
-    }
 
     fn rx(phi: f64) -> Matrix3<f64> {
         let (s, c) = phi.sin_cos();

@@ -12,6 +12,8 @@ pub mod lighthill;
 pub mod params;
 pub mod servo;
 pub mod tail;
+#[cfg(test)]
+pub(crate) mod test_support;
 pub mod wave;
 pub use fish::{Fish, Inputs, JointOutput, ModelError, Outputs};
 pub use params::Params;

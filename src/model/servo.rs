@@ -204,6 +204,7 @@ pub fn servo(p: &ServoParams, supply: f64, theta_ref: f64, theta: f64, dtheta: f
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::test_support::Rng;
 
     /// Data sheet rated supply voltage \[V\].
     const VOLTAGE: f64 = 6.0;
@@ -211,22 +212,6 @@ mod tests {
     const NO_LOAD_SPEED: f64 = std::f64::consts::FRAC_PI_3 / 0.20;
     /// Data sheet, 6.0 V: 11.3 kg cm -> 11.3 * 9.80665 / 100 N m.
     const STALL_TORQUE: f64 = 11.3 * 9.806_65 / 100.0;
-
-    /// Deterministic pseudo-random numbers in [0, 1) (xorshift64*), so the
-    /// tests need no dependency and are reproducible.
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            let x = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d);
-            (x >> 11) as f64 / (1u64 << 53) as f64
-        }
-        fn range(&mut self, lo: f64, hi: f64) -> f64 {
-            lo + (hi - lo) * self.next()
-        }
-    }
 
     #[test]
     fn default_constants_follow_from_the_data_sheet() {

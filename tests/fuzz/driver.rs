@@ -48,6 +48,7 @@ use fish::fmi::fmi_sys::fmi2::*;
 use fish::fmi::guid::guid;
 use fish::fmi::machine::State;
 use fish::fmi::snapshot::HEADER_LEN;
+use fish::fmi::testing;
 use fish::fmi::variables::{Causality, VarType, Variable};
 use fish::slave::{MODEL_INFO, Var};
 
@@ -154,45 +155,15 @@ unsafe extern "C" fn variadic_logger(
 #[derive(Debug, Default)]
 pub struct Log(pub std::sync::Mutex<Vec<String>>);
 
-type SixArgLogger = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    fmi2Status,
-    fmi2String,
-    fmi2String,
-    *const c_char,
-);
-
 /// The callbacks of every instance the driver makes: messages go to `log`
 /// if it is not NULL.
 pub fn callbacks_with(log: *const Log) -> fmi2CallbackFunctions {
+    let env = log as *mut std::ffi::c_void;
     #[cfg(miri)]
-    let logger = variadic_logger;
+    let callbacks = testing::callbacks_variadic(variadic_logger, env);
     #[cfg(not(miri))]
-    // SAFETY: on x86-64 System V and AArch64 Linux (the targets the tests
-    // run on) a variadic call with five fixed arguments and one pointer
-    // passes them where a six-argument function reads them; the layer always
-    // calls the logger with exactly one argument after the format "%s".
-    let logger = unsafe {
-        std::mem::transmute::<
-            SixArgLogger,
-            unsafe extern "C" fn(
-                fmi2ComponentEnvironment,
-                fmi2String,
-                fmi2Status,
-                fmi2String,
-                fmi2String,
-                ...
-            ),
-        >(logger)
-    };
-    fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: log as *mut std::ffi::c_void,
-    }
+    let callbacks = testing::callbacks(logger, env);
+    callbacks
 }
 
 /// Callbacks that check the messages and drop them.

@@ -144,51 +144,16 @@ define_variables! {
     }
 }
 
-const fn base(kg: i32, m: i32, s: i32, rad: i32) -> BaseUnit {
-    BaseUnit {
-        kg,
-        m,
-        s,
-        a: 0,
-        k: 0,
-        mol: 0,
-        cd: 0,
-        rad,
-    }
-}
-
-const fn unit(name: &'static str, base: BaseUnit) -> Unit {
-    Unit {
-        name,
-        base,
-        display_units: &[],
-    }
-}
-
 static UNITS: &[Unit] = &[
-    unit("m", base(0, 1, 0, 0)),
-    unit("s", base(0, 0, 1, 0)),
-    unit("1/m", base(0, -1, 0, 0)),
-    unit("s/m", base(0, -1, 1, 0)),
-    unit("Hz", base(0, 0, -1, 0)),
-    Unit {
-        name: "rad",
-        base: base(0, 0, 0, 1),
-        display_units: &[DisplayUnit {
-            name: "deg",
-            factor: 180.0 / std::f64::consts::PI,
-            offset: 0.0,
-        }],
-    },
-    Unit {
-        name: "m/s",
-        base: base(0, 1, -1, 0),
-        display_units: &[DisplayUnit {
-            name: "cm/s",
-            factor: 100.0,
-            offset: 0.0,
-        }],
-    },
+    Unit::plain("m", BaseUnit::NONE.m(1)),
+    Unit::plain("s", BaseUnit::NONE.s(1)),
+    Unit::plain("1/m", BaseUnit::NONE.m(-1)),
+    Unit::plain("s/m", BaseUnit::NONE.m(-1).s(1)),
+    Unit::plain("Hz", BaseUnit::NONE.s(-1)),
+    Unit::plain("rad", BaseUnit::NONE.rad(1))
+        .displayed_as(&[DisplayUnit::scaled("deg", 180.0 / std::f64::consts::PI)]),
+    Unit::plain("m/s", BaseUnit::NONE.m(1).s(-1))
+        .displayed_as(&[DisplayUnit::scaled("cm/s", 100.0)]),
 ];
 
 static LOG_CATEGORIES: &[LogCategory] = fmi_layer::log_categories![LogCategory {

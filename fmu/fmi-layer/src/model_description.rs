@@ -870,24 +870,8 @@ mod tests {
         BaseUnit, DefaultExperiment, DisplayUnit, LogCategory, ModelInfo, Unit, Variable,
     };
 
-    static UNITS: &[Unit] = &[Unit {
-        name: "rad",
-        base: BaseUnit {
-            kg: 0,
-            m: 0,
-            s: 0,
-            a: 0,
-            k: 0,
-            mol: 0,
-            cd: 0,
-            rad: 1,
-        },
-        display_units: &[DisplayUnit {
-            name: "deg",
-            factor: 180.0 / std::f64::consts::PI,
-            offset: 0.0,
-        }],
-    }];
+    static UNITS: &[Unit] = &[Unit::plain("rad", BaseUnit::NONE.rad(1))
+        .displayed_as(&[DisplayUnit::scaled("deg", 180.0 / std::f64::consts::PI)])];
 
     static LOG: &[LogCategory] = &[LogCategory {
         name: "logAll",

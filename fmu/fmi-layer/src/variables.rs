@@ -228,6 +228,62 @@ pub struct BaseUnit {
     pub rad: i32,
 }
 
+impl BaseUnit {
+    /// All exponents zero (a dimensionless unit). Set the non-zero ones with
+    /// the methods named after them, e.g. `BaseUnit::NONE.m(1).s(-2)` for
+    /// m/s2 (or with struct update, `BaseUnit { m: 1, s: -2, ..BaseUnit::NONE }`).
+    pub const NONE: BaseUnit = BaseUnit {
+        kg: 0,
+        m: 0,
+        s: 0,
+        a: 0,
+        k: 0,
+        mol: 0,
+        cd: 0,
+        rad: 0,
+    };
+
+    /// This unit with the exponent of the kilogram set to `kg`.
+    pub const fn kg(self, kg: i32) -> BaseUnit {
+        BaseUnit { kg, ..self }
+    }
+
+    /// This unit with the exponent of the metre set to `m`.
+    pub const fn m(self, m: i32) -> BaseUnit {
+        BaseUnit { m, ..self }
+    }
+
+    /// This unit with the exponent of the second set to `s`.
+    pub const fn s(self, s: i32) -> BaseUnit {
+        BaseUnit { s, ..self }
+    }
+
+    /// This unit with the exponent of the ampere set to `a`.
+    pub const fn a(self, a: i32) -> BaseUnit {
+        BaseUnit { a, ..self }
+    }
+
+    /// This unit with the exponent of the kelvin set to `k`.
+    pub const fn k(self, k: i32) -> BaseUnit {
+        BaseUnit { k, ..self }
+    }
+
+    /// This unit with the exponent of the mole set to `mol`.
+    pub const fn mol(self, mol: i32) -> BaseUnit {
+        BaseUnit { mol, ..self }
+    }
+
+    /// This unit with the exponent of the candela set to `cd`.
+    pub const fn cd(self, cd: i32) -> BaseUnit {
+        BaseUnit { cd, ..self }
+    }
+
+    /// This unit with the exponent of the radian set to `rad`.
+    pub const fn rad(self, rad: i32) -> BaseUnit {
+        BaseUnit { rad, ..self }
+    }
+}
+
 /// A display unit: value_display = factor * value + offset.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DisplayUnit {
@@ -236,12 +292,42 @@ pub struct DisplayUnit {
     pub offset: f64,
 }
 
+impl DisplayUnit {
+    /// A display unit that is `factor` times the unit, with no offset.
+    pub const fn scaled(name: &'static str, factor: f64) -> DisplayUnit {
+        DisplayUnit {
+            name,
+            factor,
+            offset: 0.0,
+        }
+    }
+}
+
 /// A unit of the model's UnitDefinitions.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Unit {
     pub name: &'static str,
     pub base: BaseUnit,
     pub display_units: &'static [DisplayUnit],
+}
+
+impl Unit {
+    /// A unit with no display units.
+    pub const fn plain(name: &'static str, base: BaseUnit) -> Unit {
+        Unit {
+            name,
+            base,
+            display_units: &[],
+        }
+    }
+
+    /// This unit with `display_units`.
+    pub const fn displayed_as(self, display_units: &'static [DisplayUnit]) -> Unit {
+        Unit {
+            display_units,
+            ..self
+        }
+    }
 }
 
 /// A log category the FMU declares and supports.

@@ -1,0 +1,40 @@
+//! Helpers shared by the model's unit tests (compiled only for tests).
+
+use nalgebra::Vector6;
+
+/// Deterministic pseudo-random numbers (xorshift64*, Vigna 2016, "An
+/// experimental exploration of Marsaglia's xorshift generators, scrambled",
+/// shifts 12/25/27 and multiplier 0x2545F4914F6CDD1D), so the tests sample
+/// many inputs without a dependency and are reproducible. The tuple field is
+/// the state; seed it with any non-zero value.
+pub(crate) struct Rng(pub(crate) u64);
+
+impl Rng {
+    /// Advances the state and returns its scrambled 64-bit output.
+    fn next_u64(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+
+    /// The next number in [-1, 1): the top 53 bits over 2^52, minus 1.
+    pub(crate) fn next(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    }
+
+    /// The next number in [0, 1): the top 53 bits over 2^53.
+    pub(crate) fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// The next number in [lo, hi), from [`Rng::unit`].
+    pub(crate) fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+
+    /// A vector of six numbers from [`Rng::next`], in nalgebra's fill order.
+    pub(crate) fn vec6(&mut self) -> Vector6<f64> {
+        Vector6::from_fn(|_, _| self.next())
+    }
+}
