@@ -15,9 +15,11 @@ mod driver;
 
 use std::path::Path;
 
-/// Pseudo-random inputs replayed besides the corpus (fewer in debug builds,
-/// where the fish is 30 to 100 times slower).
-const RANDOM_INPUTS: u64 = if cfg!(debug_assertions) { 40 } else { 600 };
+/// Pseudo-random inputs replayed besides the corpus: in release builds
+/// about a minute of fuzzing on this machine (the short run; 30,000
+/// inputs took 50 to 60 s), fewer in debug builds, where the fish is 30 to
+/// 100 times slower.
+const RANDOM_INPUTS: u64 = if cfg!(debug_assertions) { 40 } else { 30_000 };
 
 #[test]
 fn the_seed_corpus_replays_clean() {
