@@ -8,23 +8,15 @@
 
 use fish::fmi::guid::guid;
 use fish::fmi::model_description::{
-    causality_name, format_f64, generation_tool, type_name, variability_name,
+    XmlWriter, causality_name, format_f64, generation_tool, type_name, variability_name,
 };
 use fish::fmi::variables::{Causality, ModelInfo, Start, Variable};
 
-/// Escapes text for HTML element content and double-quoted attributes.
+/// Escapes text for HTML element content and double-quoted attributes:
+/// the XML writer's escaping (`&`, `<`, `>`, `"` as entities; tab and line
+/// breaks as character references, which HTML reads back unchanged).
 pub fn escape(text: &str) -> String {
-    let mut s = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => s.push_str("&amp;"),
-            '<' => s.push_str("&lt;"),
-            '>' => s.push_str("&gt;"),
-            '"' => s.push_str("&quot;"),
-            c => s.push(c),
-        }
-    }
-    s
+    XmlWriter::escape(text)
 }
 
 fn start_text(v: &Variable) -> String {
