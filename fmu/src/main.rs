@@ -179,9 +179,6 @@ fn package_controller(cargo: &Path, root: &Path, target_dir: &Path) -> Result<()
         },
     ];
     let docs_dir = dir.join("documentation");
-    if !docs_dir.join("index.html").is_file() {
-        return Err(format!("{}/index.html is missing", docs_dir.display()));
-    }
     let index = std::fs::read(docs_dir.join("index.html"))
         .map_err(|e| format!("reading {}/index.html: {e}", docs_dir.display()))?;
     entries.push(Entry::file("documentation/index.html", index));

@@ -275,7 +275,7 @@ impl Slave for ControllerSlave {
         Ok(slave)
     }
 
-    fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), StepError> {
+    fn do_step(&mut self, values: &mut Values, t: f64, _h: f64) -> Result<(), StepError> {
         let r = |v: Var| values.real(v.vr());
         self.pilot.record(t, r(Var::X), r(Var::Y), r(Var::Yaw));
         let period = self.pilot.gains.period;
@@ -286,7 +286,6 @@ impl Slave for ControllerSlave {
                 self.next_update += period;
             }
         }
-        let _ = h;
         self.write_outputs(values);
         Ok(())
     }
