@@ -16,6 +16,9 @@
 //!   less than wall time;
 //! - the same for one instance with the parameter `internal_step` at 2, 5
 //!   and 10 ms (10 ms communication steps), for the step-size trade-off;
+//! - the adaptive integrator (`tolerance` 1e-6 and 1e-4) against the
+//!   default RK4, timed in turn in the same rounds, at 10 ms and 1 ms
+//!   communication steps;
 //! - the speed-up of 2 threads (one instance each, no shared state) against
 //!   1 thread doing the same work, and the threads' CPU time per wall time
 //!   of the 2-thread run (near 2 only if the machine gave both a core).
@@ -52,12 +55,12 @@ struct Fmu {
 
 impl Fmu {
     fn new(name: &str) -> Fmu {
-        Fmu::with_internal_step(name, None)
+        Fmu::with_parameters(name, &[])
     }
 
-    /// An instance whose parameter `internal_step` \[s\] is set in
-    /// initialization mode (None: the default, 1 ms).
-    fn with_internal_step(name: &str, internal_step: Option<f64>) -> Fmu {
+    /// An instance with these parameters set in initialization mode (the
+    /// others at their defaults).
+    fn with_parameters(name: &str, parameters: &[(fish::slave::Var, f64)]) -> Fmu {
         let cb = callbacks();
         let name = CString::new(name).expect("no NUL in the name");
         let g = CString::new(guid(&fish::slave::MODEL_INFO)).expect("no NUL in the GUID");
@@ -79,9 +82,8 @@ impl Fmu {
         unsafe {
             assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
             assert_eq!(fmi2EnterInitializationMode(c), OK);
-            if let Some(dt) = internal_step {
-                let vr = fish::slave::Var::InternalStep.vr();
-                assert_eq!(fmi2SetReal(c, &vr, 1, &dt), OK);
+            for (var, value) in parameters {
+                assert_eq!(fmi2SetReal(c, &var.vr(), 1, value), OK);
             }
             assert_eq!(fmi2ExitInitializationMode(c), OK);
         }
@@ -138,17 +140,16 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 /// Real-time factors (wall, CPU) of `instances` instances stepped in turn,
 /// medians over `reps` runs of `steps` steps of `h` each (after one warm-up
-/// run of the same length on the same instances), with the parameter
-/// `internal_step` set to `dt` (None: the default).
+/// run of the same length on the same instances), with `parameters` set.
 fn real_time_factor(
     instances: usize,
     h: f64,
     steps: usize,
     reps: usize,
-    dt: Option<f64>,
+    parameters: &[(fish::slave::Var, f64)],
 ) -> (f64, f64) {
     let mut fmus: Vec<Fmu> = (0..instances)
-        .map(|k| Fmu::with_internal_step(&format!("fish{k}"), dt))
+        .map(|k| Fmu::with_parameters(&format!("fish{k}"), parameters))
         .collect();
     run(&mut fmus, h, steps);
     let simulated = instances as f64 * steps as f64 * h;
@@ -213,7 +214,7 @@ fn main() {
     ];
     for (instances, h, steps, reps) in cases {
         let steps = (steps / scale).max(1);
-        let (wall, cpu) = real_time_factor(instances, h, steps, reps, None);
+        let (wall, cpu) = real_time_factor(instances, h, steps, reps, &[]);
         println!(
             "{instances:>9}  {:>3} ms  {steps:>10}  {wall:>9.1}  {cpu:>15.1}",
             h * 1e3
@@ -226,12 +227,51 @@ fn main() {
     let h = 0.01;
     let steps = (10_000 / scale).max(1);
     for dt in [0.002, 0.005, 0.01] {
-        let (wall, cpu) = real_time_factor(1, h, steps, 7, Some(dt));
+        let (wall, cpu) = real_time_factor(1, h, steps, 7, &[(fish::slave::Var::InternalStep, dt)]);
         println!(
             "{:>10} ms  {:>3} ms  {steps:>6}  {wall:>9.1}  {cpu:>15.1}",
             dt * 1e3,
             h * 1e3
         );
+    }
+    // The adaptive integrator (Dormand-Prince 5(4), max_step 15 ms) against
+    // the default RK4 at 1 ms, the three settings timed in turn in each of
+    // 7 rounds (so that all see the same load): 30 s simulated per run at
+    // 10 ms steps, 10 s at 1 ms. Medians of the RTFs and of the per-round
+    // ratios to RK4.
+    println!(
+        "integrator           step  RTF(wall)  ratio to RK4  [1 instance, medians of 7 rounds]"
+    );
+    let settings: [(&str, &[(fish::slave::Var, f64)]); 3] = [
+        ("RK4 1 ms (default)", &[]),
+        ("DOPRI5 tol 1e-6", &[(fish::slave::Var::Tolerance, 1e-6)]),
+        ("DOPRI5 tol 1e-4", &[(fish::slave::Var::Tolerance, 1e-4)]),
+    ];
+    for (h, steps) in [(0.01, 3000), (0.001, 10_000)] {
+        let steps = (steps / scale).max(1);
+        let mut fmus: Vec<Fmu> = settings
+            .iter()
+            .map(|(name, parameters)| Fmu::with_parameters(name, parameters))
+            .collect();
+        let mut rtf = vec![Vec::new(); settings.len()];
+        for f in fmus.iter_mut() {
+            run(std::slice::from_mut(f), h, steps / 10);
+        }
+        for _ in 0..7 {
+            for (k, f) in fmus.iter_mut().enumerate() {
+                let (wall, _) = run(std::slice::from_mut(f), h, steps);
+                rtf[k].push(steps as f64 * h / wall.as_secs_f64());
+            }
+        }
+        for (k, (name, _)) in settings.iter().enumerate() {
+            let ratios: Vec<f64> = rtf[k].iter().zip(&rtf[0]).map(|(a, b)| a / b).collect();
+            println!(
+                "{name:<19}  {:>3} ms  {:>9.1}  {:>12.2}",
+                h * 1e3,
+                median(rtf[k].clone()),
+                median(ratios)
+            );
+        }
     }
     // 3000 steps of 10 ms: about 0.2 s per run on an idle core, long
     // against scheduler and thread start-up jitter (300 steps, 65 ms before

@@ -66,6 +66,8 @@ pub const ALL_KNOWNS: &[&str] = &[
     "flow_speed",
     "ideal_servo",
     "internal_step",
+    "tolerance",
+    "max_step",
     "c1",
     "c2",
     "water_density",
@@ -237,6 +239,11 @@ define_variables! {
             .range(0.0, 10.0).describe("Coulomb friction torque at the output shaft"),
         ServoRotorInertia = Variable::real_parameter("servo_rotor_inertia", P.servo.rotor_inertia).unit("kg.m2")
             .range(0.0, 1.0).describe("Rotor inertia reflected to the output shaft (J_m N^2)"),
+        // ---- parameters: integration (last, so earlier value references stay) ----
+        Tolerance = Variable::real_parameter("tolerance", P.tolerance).range(0.0, 0.01)
+            .describe("Relative tolerance of the adaptive Dormand-Prince 5(4) integrator; 0 selects fixed-step RK4 on the internal_step grid"),
+        MaxStep = Variable::real_parameter("max_step", P.max_step).unit("s").range(1e-6, 1.0)
+            .describe("Largest step of the adaptive integrator (unused when tolerance = 0)"),
     }
 }
 
@@ -335,6 +342,8 @@ pub fn params_from(values: &Values) -> Params {
         flow_speed: r(Var::FlowSpeed),
         ideal_servo: values.boolean(Var::IdealServo.vr()),
         internal_step: r(Var::InternalStep),
+        tolerance: r(Var::Tolerance),
+        max_step: r(Var::MaxStep),
     }
 }
 
@@ -406,7 +415,8 @@ impl FishSlave {
 }
 
 /// The most internal steps one fmi2DoStep may take: a communication step
-/// longer than `MAX_INTERNAL_STEPS * internal_step` (10^4 s at the default
+/// longer than `MAX_INTERNAL_STEPS * internal_step` (or `* max_step` with the
+/// adaptive integrator; 10^4 s at the default
 /// 1 ms, several minutes of computing) is discarded at once instead of
 /// running for hours or, for steps like 1e300 s, forever; the importer may
 /// retry with a shorter step, as fmi2Discard means.
@@ -432,7 +442,14 @@ impl Slave for FishSlave {
     }
 
     fn do_step(&mut self, values: &mut Values, _t: f64, h: f64) -> Result<(), StepError> {
-        let dt = self.fish.params().internal_step;
+        // The fewest steps the integrator takes: h over RK4's step, or over
+        // the adaptive integrator's largest step.
+        let p = self.fish.params();
+        let dt = if p.tolerance > 0.0 {
+            p.max_step
+        } else {
+            p.internal_step
+        };
         let steps = h / dt;
         // NaN (from a NaN h, which the layer refuses anyway) counts as too many.
         if steps.is_nan() || steps > MAX_INTERNAL_STEPS as f64 {

@@ -134,6 +134,17 @@ fn callbacks() -> fmi2CallbackFunctions {
 /// Instantiates, sets up and initializes a fish at t = 0 (the strings are
 /// made before, so that only the FMU's own allocations are in `f`).
 fn instantiate_and_init(name: &CString, g: &CString, cb: &fmi2CallbackFunctions) -> fmi2Component {
+    instantiate_with_tolerance(name, g, cb, 0.0)
+}
+
+/// As [`instantiate_and_init`], with the parameter `tolerance` set (0: the
+/// default fixed-step RK4; > 0: the adaptive integrator).
+fn instantiate_with_tolerance(
+    name: &CString,
+    g: &CString,
+    cb: &fmi2CallbackFunctions,
+    tolerance: f64,
+) -> fmi2Component {
     // SAFETY: valid strings and callbacks; then a live instance in the
     // standard's call sequence.
     unsafe {
@@ -147,6 +158,8 @@ fn instantiate_and_init(name: &CString, g: &CString, cb: &fmi2CallbackFunctions)
             fmi2False as fmi2Boolean,
         );
         assert!(!c.is_null());
+        let vr = fish::slave::Var::Tolerance.vr();
+        assert_eq!(fmi2SetReal(c, &vr, 1, &tolerance), OK);
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(fmi2EnterInitializationMode(c), OK);
         assert_eq!(fmi2ExitInitializationMode(c), OK);
@@ -166,10 +179,10 @@ fn strings() -> (CString, CString) {
 const STATE_LEN: usize = 12 + 2 * 2 + 1;
 
 /// `fmi2DoStep` of `h` seconds after 10 warm-up steps, 100 steps counted.
-fn do_step_heap(h: f64) -> Heap {
+fn do_step_heap(h: f64, tolerance: f64) -> Heap {
     let (name, g) = strings();
     let cb = callbacks();
-    let c = instantiate_and_init(&name, &g, &cb);
+    let c = instantiate_with_tolerance(&name, &g, &cb, tolerance);
     let mut t = 0.0;
     let step = |t: &mut f64| {
         // SAFETY: a live, initialized instance.
@@ -196,12 +209,14 @@ const STEPS: usize = 100;
 #[test]
 fn do_step_allocates_nothing_after_warm_up() {
     // 10 ms (10 internal steps) and 1 ms (one internal step) communication
-    // steps: the model's scratch, the integrator's stages and the layer's
-    // buffers are all allocated at instantiation.
-    for h in [0.01, 0.001] {
-        let heap = do_step_heap(h);
+    // steps, with RK4 and with the adaptive integrator: the model's
+    // scratch, the integrators' stages and the layer's buffers are all
+    // allocated at instantiation.
+    for (h, tolerance) in [(0.01, 0.0), (0.001, 0.0), (0.01, 1e-6), (0.001, 1e-6)] {
+        let heap = do_step_heap(h, tolerance);
         println!(
-            "fmi2DoStep of {h} s: {} allocations, {} bytes over {STEPS} steps (first sizes {:?})",
+            "fmi2DoStep of {h} s, tolerance {tolerance}: {} allocations, {} bytes over {STEPS} steps \
+             (first sizes {:?})",
             heap.allocs, heap.allocated, heap.sizes
         );
         assert_eq!(

@@ -207,3 +207,42 @@ def test_reset_reproduces_a_fresh_run_bit_identically(md, unzipped, vr):
     assert run(fresh, vr, 1.0) == after_reset
     s.freeInstance()
     fresh.freeInstance()
+
+
+def test_adaptive_integrator_agrees_with_rk4_and_restores_bit_identically(md, unzipped, vr):
+    # tolerance > 0 selects Dormand-Prince 5(4) (max_step 15 ms). Against the
+    # default RK4 at 1 ms, 2 s at the defaults agree to the integrators'
+    # errors: both are within 3e-8 m of a 0.1 ms reference over 4 s
+    # (tests/physics_adaptive.rs), so 1e-7 m and 1e-6 of the rms thrust
+    # are generous; the speed and the joint angles likewise.
+    rk4 = new_slave(md, unzipped, "rk4")
+    start(rk4)
+    a = run(rk4, vr, 2.0)
+    dp = new_slave(md, unzipped, "dopri5")
+    dp.setupExperiment(startTime=0.0)
+    dp.setReal([vr["tolerance"]], [1e-6])
+    dp.enterInitializationMode()
+    dp.exitInitializationMode()
+    b = run(dp, vr, 2.0)
+    for name, x, y, tol in zip(
+        ["x", "y", "yaw", "speed", "thrust", "theta1", "theta2"], a, b,
+        [1e-7, 1e-7, 1e-6, 1e-6, 1e-5, 1e-6, 1e-6],
+    ):
+        assert abs(x - y) < tol, (name, x, y)
+    assert a != b  # a different integrator, not the same code path
+    # Its FMU state continues bit-identically, in place and in a fresh
+    # instance (the adaptive integrator carries nothing between steps).
+    state = dp.getFMUstate()
+    serialized = dp.serializeFMUstate(state)
+    first = run(dp, vr, 0.5, t=2.0)
+    dp.setFMUstate(state)
+    assert run(dp, vr, 0.5, t=2.0) == first
+    other = new_slave(md, unzipped, "dopri5-2")
+    start(other)
+    restored = other.deSerializeFMUstate(serialized)
+    other.setFMUstate(restored)
+    assert run(other, vr, 0.5, t=2.0) == first
+    dp.freeFMUstate(state)
+    other.freeFMUstate(restored)
+    for s in (rk4, dp, other):
+        s.freeInstance()

@@ -40,6 +40,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
 
+use super::adaptive::{AdaptiveError, Dopri5, Tolerances};
 use super::drag::{self, HeadDrag};
 use super::head;
 use super::hydrostatics::gvect_of;
@@ -122,6 +123,52 @@ pub enum ModelError {
     PitchSingularity { time: f64 },
     /// The mass matrix lost positive definiteness (a degenerate geometry).
     SingularMassMatrix { time: f64 },
+    /// The adaptive integrator's step fell below what it can resolve at
+    /// this time \[s\] and step \[s\].
+    StepSizeTooSmall { time: f64, step: f64 },
+    /// The adaptive integrator attempted its budget of steps for one advance
+    /// (see [`adaptive_step_budget`]) and reached only this time \[s\].
+    TooManySteps { time: f64, attempts: u64 },
+}
+
+/// The adaptive integrator's absolute tolerance is the relative one times
+/// this scale \[state units: m, rad, m/s, rad/s\]: errors below a
+/// micrometre or microradian per unit of rtol / 1e-3 count as noise on states
+/// that pass through zero (sway, roll, joint rates).
+pub const ABSOLUTE_TOLERANCE_SCALE: f64 = 1e-3;
+
+/// The smallest relative tolerance of the adaptive integrator: 1e-12 is
+/// about 4 500 ulps, below which its error estimate is rounding.
+pub const MIN_TOLERANCE: f64 = 1e-12;
+
+/// The largest relative tolerance of the adaptive integrator (1 %).
+pub const MAX_TOLERANCE: f64 = 1e-2;
+
+/// The most attempted adaptive steps in one advance, however long (the
+/// FMU's limit on fixed steps is the same number).
+pub const MAX_ADAPTIVE_STEPS: u64 = 10_000_000;
+
+/// How many times more steps than `h / max_step` one advance may attempt.
+/// Measured over 2 s from rest at the default max_step (15 ms): 2.8 per
+/// max_step at the defaults and rtol 1e-6, 32 at the smallest tolerance
+/// 1e-12, 64 with roll_damping at its largest, 100 N m s/rad (stiff).
+pub const ADAPTIVE_STEPS_PER_MAX_STEP: u64 = 1000;
+
+/// The attempted steps one advance of `h` may take with the adaptive
+/// integrator: 1 000 plus [`ADAPTIVE_STEPS_PER_MAX_STEP`] per `max_step` in
+/// `h`, at most [`MAX_ADAPTIVE_STEPS`]. The work of a call stays in
+/// proportion to its length, so a step size that collapses (a stiff or
+/// singular configuration) ends a 10 ms call in an error within about
+/// 25 ms instead of running to the global cap (about two minutes).
+pub fn adaptive_step_budget(h: f64, max_step: f64) -> u64 {
+    let spans = (h / max_step).ceil();
+    let budget = 1000.0 + ADAPTIVE_STEPS_PER_MAX_STEP as f64 * spans;
+    // `as` saturates, and NaN (from a NaN ratio) maps to 0: use the cap.
+    if budget.is_finite() && budget < MAX_ADAPTIVE_STEPS as f64 {
+        budget as u64
+    } else {
+        MAX_ADAPTIVE_STEPS
+    }
 }
 
 impl std::fmt::Display for ModelError {
@@ -142,6 +189,21 @@ impl std::fmt::Display for ModelError {
                 write!(
                     f,
                     "the mass matrix is not positive definite at t = {time} s"
+                )
+            }
+            ModelError::StepSizeTooSmall { time, step } => {
+                write!(
+                    f,
+                    "the adaptive integrator's step fell to {step:e} s at t = {time} s \
+                     (raise the tolerance or lower the stiffness)"
+                )
+            }
+            ModelError::TooManySteps { time, attempts } => {
+                write!(
+                    f,
+                    "the adaptive integrator attempted {attempts} steps and reached only \
+                     t = {time} s (more than {ADAPTIVE_STEPS_PER_MAX_STEP} per max_step: \
+                     lower max_step, raise the tolerance or take a shorter step)"
                 )
             }
         }
@@ -292,6 +354,9 @@ struct Workspace {
     /// The last successful evaluation, as a pure function of its arguments
     /// (see [`Memo`]).
     memo: Memo,
+    /// The outputs `assemble` computed on the way (read by output
+    /// evaluations, including one answered from the memo).
+    recorded: Recorded,
     /// The last wave fit: phase phi and wave (c1, c2, A, k), bit patterns,
     /// whose references are in `wave_refs`.
     wave_key: Option<[u64; 5]>,
@@ -327,6 +392,21 @@ impl Inputs {
     }
 }
 
+/// What `assemble` computes on the way that the outputs report: kept in the
+/// workspace with the rest of the evaluation, so that an output refresh at
+/// the state of the last evaluation (the last stage of an adaptive step)
+/// reads it instead of evaluating again.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Recorded {
+    reactive: Vector6<f64>,
+    drag: f64,
+    drag_power: f64,
+    shed_power: f64,
+    tail_tip: Vector3<f64>,
+    tail_tip_velocity: Vector3<f64>,
+    last_link_direction: Vector3<f64>,
+}
+
 impl Memo {
     fn new(len: usize) -> Self {
         Memo {
@@ -344,6 +424,11 @@ impl Memo {
             && self.inputs == inputs.bits()
             && self.y.iter().zip(y).all(|(a, b)| *a == b.to_bits());
         hit.then_some(self.dy.as_slice())
+    }
+
+    /// Forgets the stored evaluation (the workspace is about to change).
+    fn invalidate(&mut self) {
+        self.valid = false;
     }
 
     fn set(&mut self, inputs: &Inputs, y: &[f64], dy: &[f64]) {
@@ -379,6 +464,7 @@ impl Workspace {
             theta_ref: vec![0.0; n],
             servo: vec![ServoState::default(); n],
             memo: Memo::new(Layout { n }.len()),
+            recorded: Recorded::default(),
             wave_key: None,
         }
     }
@@ -418,6 +504,7 @@ pub struct Fish {
     /// Copy of the state at the start of an advance, to undo a failed one.
     backup: Vec<f64>,
     rk4: Rk4,
+    dopri: Dopri5,
     ws: Workspace,
     outputs: Outputs,
     /// f(y) of the output refresh (discarded; kept to avoid an allocation).
@@ -466,6 +553,7 @@ impl Fish {
             state: vec![0.0; layout.len()],
             backup: vec![0.0; layout.len()],
             rk4: Rk4::new(layout.len()),
+            dopri: Dopri5::new(layout.len()),
             ws: Workspace::new(n),
             outputs: Outputs {
                 joints: vec![JointOutput::default(); n],
@@ -490,6 +578,7 @@ impl Fish {
         let layout = self.layout();
         let phase = self.state[layout.phase()];
         let omega = 2.0 * std::f64::consts::PI * inputs.tbf;
+        self.ws.memo.invalidate();
         joint_references(&self.body, inputs, phase, omega, &mut self.ws);
         for i in 0..layout.n {
             self.state[Layout::THETA + i] = self.ws.theta_ref[i];
@@ -507,6 +596,12 @@ impl Fish {
     pub fn restore_clock(&mut self, time: f64, grid_origin: f64) {
         self.time = time;
         self.grid_origin = grid_origin;
+    }
+
+    /// Accepted and rejected steps of the adaptive integrator so far (zero
+    /// with fixed-step RK4), for studies of its cost.
+    pub fn adaptive_steps(&self) -> (u64, u64) {
+        self.dopri.counts()
     }
 
     /// Number of tail links n.
@@ -614,15 +709,35 @@ impl Fish {
             record: None,
         };
         let dt = self.body.params.internal_step;
-        let result = self
-            .rk4
-            .advance(&mut sys, self.grid_origin, dt, t0, &mut self.state, h)
-            .and_then(|t_end| {
-                if self.state.iter().any(|v| !v.is_finite()) {
-                    return Err(ModelError::NonFinite { time: t_end });
-                }
-                Ok(t_end)
-            });
+        let rtol = self.body.params.tolerance;
+        let result = if rtol > 0.0 {
+            let tol = Tolerances {
+                rtol,
+                atol: rtol * ABSOLUTE_TOLERANCE_SCALE,
+                h_max: self.body.params.max_step,
+                max_steps: adaptive_step_budget(h, self.body.params.max_step),
+            };
+            self.dopri
+                .advance(&mut sys, &tol, t0, &mut self.state, h)
+                .map_err(|e| match e {
+                    AdaptiveError::System(e) => e,
+                    AdaptiveError::StepSizeTooSmall { t, h } => {
+                        ModelError::StepSizeTooSmall { time: t, step: h }
+                    }
+                    AdaptiveError::TooManySteps { t, attempts } => {
+                        ModelError::TooManySteps { time: t, attempts }
+                    }
+                })
+        } else {
+            self.rk4
+                .advance(&mut sys, self.grid_origin, dt, t0, &mut self.state, h)
+        };
+        let result = result.and_then(|t_end| {
+            if self.state.iter().any(|v| !v.is_finite()) {
+                return Err(ModelError::NonFinite { time: t_end });
+            }
+            Ok(t_end)
+        });
         let t_end = match result {
             Ok(t_end) => t_end,
             Err(e) => {
@@ -685,6 +800,7 @@ impl Params {
             ("peduncle_depth", self.peduncle_depth),
             ("fin_span", self.fin_span),
             ("internal_step", self.internal_step),
+            ("max_step", self.max_step),
             ("servo_resistance", self.servo.resistance),
             ("servo_torque_constant", self.servo.torque_constant),
             ("servo_back_emf_constant", self.servo.back_emf_constant),
@@ -721,6 +837,15 @@ impl Params {
                     "{name} = {v} must be finite and >= 0"
                 )));
             }
+        }
+        // 0 (fixed-step RK4) or a relative tolerance the error control can
+        // meet in f64: below 1e-12 the error estimate is rounding noise.
+        let t = self.tolerance;
+        if !(t == 0.0 || (MIN_TOLERANCE..=MAX_TOLERANCE).contains(&t)) {
+            return Err(ModelError::InvalidParameter(format!(
+                "tolerance = {t} must be 0 (fixed-step RK4) or within \
+                 [{MIN_TOLERANCE:e}, {MAX_TOLERANCE:e}] (adaptive)"
+            )));
         }
         for (name, v) in [
             ("c1", self.c1),
@@ -822,8 +947,10 @@ impl Head {
         // bounds the fastest decay from above). Explicit RK4 is stable on
         // the negative real axis for lambda h < 2.785 (Hairer, Norsett and
         // Wanner, *Solving ODEs I*, sec. IV.2); refuse what would blow up
-        // instead of discarding every step later.
+        // instead of discarding every step later. The adaptive integrator
+        // keeps itself stable by its step control, so the check is RK4's.
         const RK4_REAL_LIMIT: f64 = 2.785;
+        let fixed_step = p.tolerance == 0.0;
         let rigid = [mass, mass, mass, inertia[(0, 0)], inertia[(1, 1)]];
         for (i, (name, d)) in [
             ("linear_damping", p.linear_damping),
@@ -837,7 +964,7 @@ impl Head {
         {
             let m_ii = rigid[i] + added_mass[(i, i)];
             let lambda_h = d / m_ii * p.internal_step;
-            if lambda_h >= RK4_REAL_LIMIT {
+            if fixed_step && lambda_h >= RK4_REAL_LIMIT {
                 return Err(ModelError::InvalidParameter(format!(
                     "{name} = {d} decays at {:.4e} 1/s against an inertia of {m_ii:.4e}: \
                      with internal_step = {} s the explicit RK4 is unstable \
@@ -923,6 +1050,9 @@ impl Dynamics<'_> {
         let layout = Layout { n };
         let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
         let ws = &mut *self.ws;
+        // The workspace is overwritten from here on: until this evaluation
+        // succeeds, no memo may answer for it.
+        ws.memo.invalidate();
 
         let eta = Vector6::from_column_slice(&y[Layout::ETA..Layout::ETA + 6]);
         let nu = if p.clamped {
@@ -1154,15 +1284,15 @@ impl Dynamics<'_> {
             }
         }
 
-        if let Some(rec) = self.record.as_deref_mut() {
-            rec.reactive = reactive;
-            rec.drag = drag_x;
-            rec.drag_power = drag_power;
-            rec.shed_power = shed_power;
-            rec.tail_tip = tip;
-            rec.tail_tip_velocity = tip_velocity;
-            rec.last_link_direction = ws.links[n - 1].e;
-        }
+        ws.recorded = Recorded {
+            reactive,
+            drag: drag_x,
+            drag_power,
+            shed_power,
+            tail_tip: tip,
+            tail_tip_velocity: tip_velocity,
+            last_link_direction: ws.links[n - 1].e,
+        };
         Ok(inputs)
     }
 }
@@ -1182,16 +1312,18 @@ impl OdeSystem for Dynamics<'_> {
     type Error = ModelError;
 
     fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), ModelError> {
-        // Output evaluations always run in full (they fill the workspace
-        // that `record_outputs` reads); others may repeat the last one.
-        if self.record.is_none() {
-            let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
-            if let Some(memo) = self.ws.memo.get(&inputs, y)
-                && memo.len() == dy.len()
-            {
-                dy.copy_from_slice(memo);
-                return Ok(());
+        // An evaluation at the arguments of the last one repeats it: dy from
+        // the memo, and the outputs from the workspace that evaluation left
+        // (the memo is valid only while the workspace is that evaluation's).
+        let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
+        if let Some(memo) = self.ws.memo.get(&inputs, y)
+            && memo.len() == dy.len()
+        {
+            dy.copy_from_slice(memo);
+            if let Some(rec) = self.record.as_deref_mut() {
+                record_outputs(self.body, self.ws, &inputs, t, y, rec);
             }
+            return Ok(());
         }
         let inputs = self.assemble(t, y)?;
         let body = self.body;
@@ -1389,6 +1521,14 @@ fn record_outputs(
     y: &[f64],
     rec: &mut Outputs,
 ) {
+    let r = &ws.recorded;
+    rec.reactive = r.reactive;
+    rec.drag = r.drag;
+    rec.drag_power = r.drag_power;
+    rec.shed_power = r.shed_power;
+    rec.tail_tip = r.tail_tip;
+    rec.tail_tip_velocity = r.tail_tip_velocity;
+    rec.last_link_direction = r.last_link_direction;
     let p = &body.params;
     let n = body.tail.len();
     let z = Vector3::z();
@@ -1526,6 +1666,90 @@ mod tests {
         fish.advance(&Inputs::DEFAULT, 2.0).expect("stable");
         let roll = fish.state()[3];
         assert!(roll.is_finite() && roll.abs() < 8.1e-3, "{roll}");
+    }
+
+    #[test]
+    fn the_adaptive_step_budget_is_in_proportion_to_the_call() {
+        assert_eq!(adaptive_step_budget(0.01, 0.015), 2000);
+        assert_eq!(adaptive_step_budget(1.0, 0.015), 1000 + 1000 * 67);
+        assert_eq!(adaptive_step_budget(1e9, 0.015), MAX_ADAPTIVE_STEPS);
+        assert_eq!(adaptive_step_budget(f64::NAN, 0.015), MAX_ADAPTIVE_STEPS);
+        // A call that needs more: the smallest tolerance with a 1 s
+        // max_step takes about 0.47 ms steps (32 per 15 ms, above), so 5 s
+        // need some 10 000 attempts against a budget of 6 000. The error
+        // names the remedy, and the fish is left as it was.
+        let mut fish = Fish::new(Params {
+            tolerance: MIN_TOLERANCE,
+            max_step: 1.0,
+            ..Params::DEFAULT
+        })
+        .unwrap();
+        let before = fish.state().to_vec();
+        let err = fish.advance(&Inputs::DEFAULT, 5.0).unwrap_err();
+        match err {
+            ModelError::TooManySteps { time, attempts } => {
+                assert_eq!(attempts, 6000);
+                assert!(time > 1.0 && time < 5.0, "{time}");
+            }
+            ref other => panic!("{other:?}"),
+        }
+        assert!(err.to_string().contains("lower max_step"), "{err}");
+        assert_eq!(fish.state(), &before[..]);
+        assert_eq!(fish.time(), 0.0);
+    }
+
+    #[test]
+    fn the_adaptive_integrator_is_not_bound_by_rk4s_damping_limit() {
+        // Twice RK4's bound at 1 ms is refused with RK4 and accepted with
+        // the adaptive integrator, whose step control keeps the roll decay
+        // stable: 1 s of swimming stays finite and the roll inside the
+        // default run's amplitude bound (as above).
+        let limit = roll_damping_limit(1e-3);
+        let stiff = Params {
+            roll_damping: 2.0 * limit,
+            ..Params::DEFAULT
+        };
+        assert!(Fish::new(stiff).is_err());
+        let mut fish = Fish::new(Params {
+            tolerance: 1e-6,
+            ..stiff
+        })
+        .expect("adaptive accepts it");
+        fish.advance(&Inputs::DEFAULT, 1.0).expect("stable");
+        let roll = fish.state()[3];
+        assert!(roll.is_finite() && roll.abs() < 8.1e-3, "{roll}");
+    }
+
+    #[test]
+    fn an_output_refresh_from_the_memo_equals_a_full_evaluation() {
+        // After an adaptive step the last stage is at the end state, so the
+        // output refresh is answered from the memo and the workspace; it
+        // must equal a full evaluation bit for bit.
+        let inputs = Inputs {
+            tbf: 2.0,
+            servo_voltage: 7.0,
+            ..Inputs::DEFAULT
+        };
+        let mut fish = Fish::new(Params {
+            tolerance: 1e-6,
+            ..Params::DEFAULT
+        })
+        .unwrap();
+        fish.advance(&inputs, 0.73).unwrap();
+        let from_memo = fish.outputs().clone();
+        // The refresh was a memo hit: a marker planted in the workspace's
+        // recorded forces shows up when the memo answers again...
+        let mut marked = fish.clone();
+        marked.ws.recorded.drag = 12345.0;
+        marked.refresh_outputs(&inputs).unwrap();
+        assert_eq!(marked.outputs().drag, 12345.0);
+        // ...and disappears once the memo is invalidated (mass_matrix
+        // assembles, overwriting the workspace), when the refresh runs in
+        // full and gives the same outputs bit for bit.
+        marked.mass_matrix(&inputs).unwrap();
+        marked.refresh_outputs(&inputs).unwrap();
+        assert_eq!(*marked.outputs(), from_memo);
+        assert!(from_memo.thrust() != 0.0 && from_memo.electrical_power > 0.0);
     }
 
     #[test]

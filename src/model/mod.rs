@@ -2,6 +2,7 @@
 //!
 //! Pure, safe Rust: no FMI types, no `unsafe`. Modules are named after the physics.
 
+pub mod adaptive;
 pub mod drag;
 pub mod fish;
 pub mod head;

@@ -89,6 +89,15 @@ pub struct Params {
     /// Internal integration step of RK4 \[s\]. Default 0.001 (the servo loop is
     /// the stiffest part; see docs/convergence.md).
     pub internal_step: f64,
+    /// Relative tolerance of the adaptive integrator (Dormand-Prince 5(4),
+    /// src/model/adaptive.rs); 0 selects fixed-step RK4 on the grid of
+    /// `internal_step`. Default 0 (RK4).
+    pub tolerance: f64,
+    /// The largest step of the adaptive integrator \[s\] (unused by RK4).
+    /// Default 0.015, below DOPRI5's stability limit 3.3 / 185 s = 18 ms for
+    /// the friction smoothing's eigenvalue (BENCHMARKS.md, section 5), so
+    /// that long communication steps do not probe unstable step sizes.
+    pub max_step: f64,
 }
 
 impl Params {
@@ -119,6 +128,8 @@ impl Params {
         flow_speed: 0.0,
         ideal_servo: false,
         internal_step: 0.001,
+        tolerance: 0.0,
+        max_step: 0.015,
     };
 }
 

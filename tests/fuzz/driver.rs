@@ -36,7 +36,10 @@
 //! accepted step size is capped at [`STEP_BUDGET`] internal steps and an
 //! input gets [`INPUT_BUDGET`] internal steps in all; huge step sizes are
 //! only passed when the FMU must refuse them (beyond
-//! [`fish::slave::MAX_INTERNAL_STEPS`] internal steps).
+//! [`fish::slave::MAX_INTERNAL_STEPS`] internal steps). With the adaptive
+//! integrator the unit is `max_step`, which it takes a few attempts to
+//! cover at most tolerances (the FMU bounds the attempts per call, see
+//! `fish::model::fish::adaptive_step_budget`).
 
 #![allow(dead_code)]
 
@@ -738,23 +741,30 @@ impl Driver {
         st
     }
 
-    /// The instance's internal step [s] and time [s], if it is stepping
-    /// (asked only in StepComplete, so that asking changes nothing).
+    /// The instance's step unit [s] (`internal_step` with RK4, `max_step`
+    /// with the adaptive integrator, the step the FMU counts its work in)
+    /// and time [s], if it is stepping (asked only in StepComplete, so that
+    /// asking changes nothing).
     fn clock(&mut self, c: fmi2Component) -> Option<(f64, f64)> {
         // SAFETY: live instance.
         let now = unsafe { capture(c) };
         if now.machine() != State::StepComplete.index() as u8 {
             return None;
         }
-        let vr = Var::InternalStep.vr();
-        let mut dt = 0.0;
+        let vrs = [
+            Var::InternalStep.vr(),
+            Var::Tolerance.vr(),
+            Var::MaxStep.vr(),
+        ];
+        let mut v = [0.0; 3];
         let mut t = 0.0;
-        // SAFETY: live instance, arrays of one element. Both calls are
+        // SAFETY: live instance, arrays of matching lengths. Both calls are
         // legal in StepComplete, the only state where a step can succeed.
         let ok = unsafe {
             x::fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) == OK
-                && x::fmi2GetReal(c, &vr, 1, &mut dt) == OK
+                && x::fmi2GetReal(c, vrs.as_ptr(), 3, v.as_mut_ptr()) == OK
         };
+        let dt = if v[1] > 0.0 { v[2] } else { v[0] };
         ok.then_some((dt, t))
     }
 
@@ -1416,17 +1426,14 @@ pub mod enc {
 pub fn seeds() -> Vec<Vec<u8>> {
     use enc::*;
     let steps = |n: usize, h: f64| -> Vec<u8> { (0..n).flat_map(|_| step(real(h))).collect() };
-    let mut out = Vec::new();
-    out.push([vec![STARTUP], steps(30, 0.01)].concat());
-    out.push(
+    let mut out = vec![
+        [vec![STARTUP], steps(30, 0.01)].concat(),
         [
             vec![STARTUP],
             set_real(Var::Tbf.vr(), real(2.8)),
             steps(20, 0.02),
         ]
         .concat(),
-    );
-    out.push(
         [
             set_real(Var::InternalStep.vr(), real(0.01)),
             vec![11, 1, 2], // ideal_servo (the second Boolean) = true
@@ -1435,7 +1442,34 @@ pub fn seeds() -> Vec<Vec<u8>> {
             steps(10, 0.1),
         ]
         .concat(),
-    );
+        // The adaptive integrator: at a working tolerance with a state saved
+        // and restored between steps, at the smallest tolerance with the
+        // largest max_step, and at a tolerance within the variable's range
+        // that initialization refuses (below 1e-12).
+        [
+            set_real(Var::Tolerance.vr(), real(1e-6)),
+            vec![STARTUP],
+            steps(10, 0.01),
+            get_state(0),
+            steps(10, 0.01),
+            set_state(0),
+            steps(10, 0.01),
+        ]
+        .concat(),
+        [
+            set_real(Var::Tolerance.vr(), real(1e-12)),
+            set_real(Var::MaxStep.vr(), real(1.0)),
+            vec![STARTUP],
+            steps(4, 0.05),
+        ]
+        .concat(),
+        [
+            set_real(Var::Tolerance.vr(), real(1e-13)),
+            vec![STARTUP],
+            steps(2, 0.01),
+        ]
+        .concat(),
+    ];
     for mode in 0..4u8 {
         for arg in [7u16, 40, 300, 900] {
             out.push(

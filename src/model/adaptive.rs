@@ -1,0 +1,654 @@
+//! Adaptive integration with error control: Dormand-Prince 5(4).
+//!
+//! The explicit Runge-Kutta pair of Dormand and Prince (1980), as tabulated
+//! in Hairer, Norsett and Wanner, *Solving Ordinary Differential Equations
+//! I*, 2nd ed., sec. II.5, Table 5.2: seven stages k_1 .. k_7 with
+//!
+//! ```text
+//! k_i     = f(t + c_i h, y + h sum_{j<i} a_ij k_j)
+//! y_{n+1} = y_n + h sum_i b_i k_i          (order 5; b = a_7j, so k_7 = f(t+h, y_{n+1}))
+//! err     = h sum_i (b_i - b*_i) k_i       (b*: the embedded order-4 solution)
+//! ```
+//!
+//! The last stage is the first of the next step ("first same as last"), so an
+//! accepted step costs six evaluations. A step is accepted when the scaled
+//! error norm (HNW eq. II.4.11)
+//!
+//! ```text
+//! ||err|| = sqrt( 1/N sum_i (err_i / sc_i)^2 ),   sc_i = atol + rtol max(|y_n,i|, |y_n+1,i|)
+//! ```
+//!
+//! is at most 1, and the next step is h (0.9 / ||err||)^(1/5), limited to a
+//! factor between 0.2 and 5 (not above 1 right after a rejection), HNW
+//! eq. II.4.13.
+//!
+//! # Communication points
+//!
+//! [`Dopri5::advance`] integrates over one communication step \[t, t + h\]
+//! and lands exactly on t + h (the last step is shortened to reach it; a
+//! last step that would fall within [`LANDING_SNAP`] of it is stretched onto
+//! it instead of leaving a sliver). Each call starts afresh with the largest
+//! step `h_max` (or the call's length, if shorter) and carries nothing to the
+//! next call but the state: the integrator has no memory, so an FMU state
+//! (time and y) saved and restored continues bit for bit, and the same
+//! communication points give the same result. Carrying the last step size
+//! over (as integrators for a single long run do) saved 8 % of the attempted
+//! steps in a study at 10 ms communication steps (examples/step_study.rs,
+//! rtol 1e-6): not worth a second thing to save with the state.
+
+use super::integrator::OdeSystem;
+
+/// A step that would end within this fraction of itself before the end is
+/// stretched onto the end, so no sliver step follows (Hairer's DOPRI5 code
+/// takes the last step when x + 1.01 h passes the end: the same rule).
+pub const LANDING_SNAP: f64 = 0.01;
+
+/// Why [`Dopri5::advance`] gave up.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AdaptiveError<E> {
+    /// The system's derivative failed.
+    System(E),
+    /// The step size fell below what the time's precision can resolve at
+    /// time `t` with step `h` (or a time was not finite).
+    StepSizeTooSmall {
+        /// Time of the failed step \[s\].
+        t: f64,
+        /// The step size reached \[s\].
+        h: f64,
+    },
+    /// The call's budget of attempted steps ran out at time `t`: the
+    /// problem needs far smaller steps than `h_max` at this tolerance.
+    TooManySteps {
+        /// Time reached \[s\].
+        t: f64,
+        /// Steps attempted.
+        attempts: u64,
+    },
+}
+
+/// Butcher tableau of DOPRI5 (HNW Table II.5.2).
+mod tableau {
+    pub const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+    pub const A2: [f64; 1] = [1.0 / 5.0];
+    pub const A3: [f64; 2] = [3.0 / 40.0, 9.0 / 40.0];
+    pub const A4: [f64; 3] = [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0];
+    pub const A5: [f64; 4] = [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+    ];
+    pub const A6: [f64; 5] = [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+    ];
+    /// The fifth-order weights b_i (= a_7i; b_2 = b_7 = 0).
+    pub const B: [f64; 6] = [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ];
+    /// b_i - b*_i, the error weights (HNW Table 5.2, last line).
+    pub const E: [f64; 7] = [
+        71.0 / 57600.0,
+        0.0,
+        -71.0 / 16695.0,
+        71.0 / 1920.0,
+        -17253.0 / 339200.0,
+        22.0 / 525.0,
+        -1.0 / 40.0,
+    ];
+}
+
+/// Controller constants (HNW eq. II.4.13).
+const SAFETY: f64 = 0.9;
+const FAC_MIN: f64 = 0.2;
+const FAC_MAX: f64 = 5.0;
+
+/// Dormand-Prince 5(4) with its scratch allocated once (no allocation per
+/// step as long as the state length stays [`Dopri5::dim`]).
+#[derive(Debug, Clone)]
+pub struct Dopri5 {
+    k: [Vec<f64>; 7],
+    /// Stage states, then the new state.
+    tmp: Vec<f64>,
+    /// The state at the start of [`Dopri5::advance`], restored on error.
+    start: Vec<f64>,
+    /// Accepted and rejected steps since creation (for studies and tests).
+    accepted: u64,
+    rejected: u64,
+}
+
+/// The tolerances and limits of one [`Dopri5::advance`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tolerances {
+    /// Relative tolerance rtol.
+    pub rtol: f64,
+    /// Absolute tolerance atol (in the state's own units).
+    pub atol: f64,
+    /// The largest step taken \[s\].
+    pub h_max: f64,
+    /// The most attempted steps one call may take.
+    pub max_steps: u64,
+}
+
+impl Dopri5 {
+    /// An integrator for states of length `n`.
+    pub fn new(n: usize) -> Self {
+        Self {
+            k: std::array::from_fn(|_| vec![0.0; n]),
+            tmp: vec![0.0; n],
+            start: vec![0.0; n],
+            accepted: 0,
+            rejected: 0,
+        }
+    }
+
+    /// The state length the scratch is sized for.
+    pub fn dim(&self) -> usize {
+        self.tmp.len()
+    }
+
+    /// Accepted and rejected steps so far.
+    pub fn counts(&self) -> (u64, u64) {
+        (self.accepted, self.rejected)
+    }
+
+    fn ensure_dim(&mut self, n: usize) {
+        if self.dim() != n {
+            *self = Self::new(n);
+        }
+    }
+
+    /// Integrates from `t` to exactly `t + h` with error control, and
+    /// returns `t + h`.
+    ///
+    /// Atomic: on `Err`, `y` is as it was at the call.
+    /// Non-finite stage values count as a rejected step (the step shrinks);
+    /// `h <= 0` or NaN leaves everything unchanged; a non-finite `t` or
+    /// `t + h` is [`AdaptiveError::StepSizeTooSmall`] without an evaluation.
+    pub fn advance<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        tol: &Tolerances,
+        t: f64,
+        y: &mut [f64],
+        h: f64,
+    ) -> Result<f64, AdaptiveError<S::Error>> {
+        if h.is_nan() || h <= 0.0 {
+            return Ok(t);
+        }
+        let t_end = t + h;
+        self.ensure_dim(y.len());
+        self.start.copy_from_slice(y);
+        match self.advance_steps(sys, tol, t, t_end, y) {
+            Ok(()) => Ok(t_end),
+            Err(e) => {
+                y.copy_from_slice(&self.start);
+                Err(e)
+            }
+        }
+    }
+
+    fn advance_steps<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        tol: &Tolerances,
+        t: f64,
+        t_end: f64,
+        y: &mut [f64],
+    ) -> Result<(), AdaptiveError<S::Error>> {
+        if !(t.is_finite() && t_end.is_finite()) {
+            return Err(AdaptiveError::StepSizeTooSmall { t, h: t_end - t });
+        }
+        let h_max = if tol.h_max.is_finite() && tol.h_max > 0.0 {
+            tol.h_max
+        } else {
+            t_end - t
+        };
+        let mut h = h_max;
+        let mut t_cur = t;
+        sys.derivative(t_cur, y, &mut self.k[0])
+            .map_err(AdaptiveError::System)?;
+        let mut just_rejected = false;
+        for _ in 0..tol.max_steps {
+            let remaining = t_end - t_cur;
+            // The last step lands on t_end exactly; one that would stop
+            // just short of it is stretched onto it.
+            let last = h * (1.0 + LANDING_SNAP) >= remaining;
+            let h_try = if last { remaining } else { h };
+            let t_next = if last { t_end } else { t_cur + h_try };
+            // (NaN counts as too small: only a positive h moves time.)
+            if h_try.is_nan() || h_try <= 0.0 || t_next == t_cur {
+                return Err(AdaptiveError::StepSizeTooSmall { t: t_cur, h: h_try });
+            }
+            let err = self.try_step(sys, tol, t_cur, t_next, y, h_try)?;
+            if err <= 1.0 {
+                // Accept: y <- tmp; k_7 = f(t_next, y_new) is the next k_1.
+                self.accepted += 1;
+                y.copy_from_slice(&self.tmp);
+                self.k.swap(0, 6);
+                t_cur = t_next;
+                let fac = if err == 0.0 {
+                    FAC_MAX
+                } else {
+                    (SAFETY * err.powf(-0.2)).clamp(FAC_MIN, FAC_MAX)
+                };
+                let fac = if just_rejected { fac.min(1.0) } else { fac };
+                just_rejected = false;
+                if last {
+                    return Ok(());
+                }
+                h = (h_try * fac).min(h_max);
+            } else {
+                self.rejected += 1;
+                just_rejected = true;
+                let fac = if err.is_finite() {
+                    (SAFETY * err.powf(-0.2)).clamp(FAC_MIN, 1.0)
+                } else {
+                    FAC_MIN
+                };
+                h = h_try * fac;
+            }
+        }
+        Err(AdaptiveError::TooManySteps {
+            t: t_cur,
+            attempts: tol.max_steps,
+        })
+    }
+
+    /// One attempted step from (t, y) to `t_next` = t + h with k_1 = f(t, y)
+    /// in `k[0]`: the fifth-order result in `tmp`, k_7 in `k[6]`; returns the
+    /// scaled error norm (infinite if a stage or the result is not finite).
+    /// The stages with c = 1 are evaluated at `t_next` itself, so the last
+    /// stage of a call is at exactly the call's end time.
+    fn try_step<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        tol: &Tolerances,
+        t: f64,
+        t_next: f64,
+        y: &[f64],
+        h: f64,
+    ) -> Result<f64, AdaptiveError<S::Error>> {
+        use tableau::*;
+        let rows: [&[f64]; 6] = [&A2, &A3, &A4, &A5, &A6, &B];
+        for (s, row) in rows.iter().enumerate() {
+            let stage = s + 1;
+            for (i, out) in self.tmp.iter_mut().enumerate() {
+                let mut acc = 0.0;
+                for (j, a) in row.iter().enumerate() {
+                    acc += a * self.k[j][i];
+                }
+                *out = y[i] + h * acc;
+            }
+            if self.tmp.iter().any(|v| !v.is_finite()) {
+                return Ok(f64::INFINITY);
+            }
+            let t_stage = if C[stage] == 1.0 {
+                t_next
+            } else {
+                t + C[stage] * h
+            };
+            sys.derivative(t_stage, &self.tmp, &mut self.k[stage])
+                .map_err(AdaptiveError::System)?;
+        }
+        // tmp now holds y_{n+1} (the B row) and k[6] = f(t + h, y_{n+1}).
+        let mut sum = 0.0;
+        for (i, &yi) in y.iter().enumerate() {
+            let mut e = 0.0;
+            for (j, w) in E.iter().enumerate() {
+                e += w * self.k[j][i];
+            }
+            let sc = tol.atol + tol.rtol * yi.abs().max(self.tmp[i].abs());
+            let r = h * e / sc;
+            sum += r * r;
+        }
+        let norm = (sum / y.len().max(1) as f64).sqrt();
+        Ok(if norm.is_finite() {
+            norm
+        } else {
+            f64::INFINITY
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::convert::Infallible;
+
+    /// y' = lambda y, counting evaluations.
+    struct Decay {
+        lambda: f64,
+        evals: usize,
+    }
+    impl OdeSystem for Decay {
+        type Error = Infallible;
+        fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
+            self.evals += 1;
+            dy[0] = self.lambda * y[0];
+            Ok(())
+        }
+    }
+
+    /// y'' = -w^2 y as (y, y').
+    struct Oscillator {
+        w: f64,
+    }
+    impl OdeSystem for Oscillator {
+        type Error = Infallible;
+        fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
+            dy[0] = y[1];
+            dy[1] = -self.w * self.w * y[0];
+            Ok(())
+        }
+    }
+
+    /// y' = p(t), a polynomial of degree `deg` with unit coefficients.
+    struct Quadrature {
+        deg: i32,
+    }
+    impl OdeSystem for Quadrature {
+        type Error = Infallible;
+        fn derivative(&mut self, t: f64, _y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
+            dy[0] = (0..=self.deg).map(|k| t.powi(k)).sum();
+            Ok(())
+        }
+    }
+
+    /// Fails on the `fail_at`-th evaluation.
+    struct Failing {
+        evals: usize,
+        fail_at: usize,
+    }
+    impl OdeSystem for Failing {
+        type Error = &'static str;
+        fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), &'static str> {
+            self.evals += 1;
+            if self.evals == self.fail_at {
+                return Err("flagged");
+            }
+            dy[0] = -y[0];
+            Ok(())
+        }
+    }
+
+    /// y' = 1/(1 - t): finite-time blow-up at t = 1.
+    struct BlowUp;
+    impl OdeSystem for BlowUp {
+        type Error = Infallible;
+        fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
+            dy[0] = y[0] * y[0];
+            Ok(())
+        }
+    }
+
+    fn tol(rtol: f64, h_max: f64) -> Tolerances {
+        Tolerances {
+            rtol,
+            atol: rtol,
+            h_max,
+            max_steps: 1_000_000,
+        }
+    }
+
+    #[test]
+    fn tableau_satisfies_the_order_conditions() {
+        use tableau::*;
+        // Row sums equal the nodes (sum_j a_ij = c_i), the quadrature
+        // conditions sum b_i c_i^(k-1) = 1/k hold for k = 1..5 (order 5;
+        // HNW Table II.2.2), the error weights sum to 0 (b* is also
+        // consistent), and b* = b - e is exact to k = 4 only.
+        let rows: [&[f64]; 6] = [&A2, &A3, &A4, &A5, &A6, &B];
+        for (i, row) in rows.iter().enumerate() {
+            let sum: f64 = row.iter().sum();
+            assert!((sum - C[i + 1]).abs() < 1e-14, "row {}: {sum}", i + 2);
+        }
+        let b: Vec<f64> = B.iter().copied().chain([0.0]).collect();
+        let b_star: Vec<f64> = b.iter().zip(&E).map(|(b, e)| b - e).collect();
+        let moment =
+            |w: &[f64], k: i32| -> f64 { w.iter().zip(&C).map(|(w, c)| w * c.powi(k - 1)).sum() };
+        for k in 1..=5 {
+            assert!((moment(&b, k) - 1.0 / k as f64).abs() < 1e-14, "b, k = {k}");
+        }
+        for k in 1..=4 {
+            assert!(
+                (moment(&b_star, k) - 1.0 / k as f64).abs() < 1e-14,
+                "b*, k = {k}"
+            );
+        }
+        assert!((moment(&b_star, 5) - 0.2).abs() > 1e-4);
+        // The condition sum b_i a_ij c_j = 1/6 (order 3, the first that
+        // involves A): a check on the tableau's entries themselves.
+        let a: [&[f64]; 7] = [&[], &A2, &A3, &A4, &A5, &A6, &B];
+        let bac: f64 = (0..7)
+            .map(|i| b[i] * a[i].iter().zip(&C).map(|(aij, cj)| aij * cj).sum::<f64>())
+            .sum();
+        assert!((bac - 1.0 / 6.0).abs() < 1e-14, "{bac}");
+    }
+
+    #[test]
+    fn polynomial_integrands_are_exact_in_one_step() {
+        // For y' = p(t) a Runge-Kutta step is the quadrature rule (b, c),
+        // exact for degree <= 4 (the conditions above, k <= 5); b* is exact
+        // for degree <= 3. So at degree 3 the error estimate is rounding and
+        // one step covers [0, 1]; at degree 4 the estimate is not zero (a
+        // loose tolerance accepts it) but the result is still exact.
+        let exact = |deg: i32| (0..=deg).map(|k| 1.0 / (k + 1) as f64).sum::<f64>();
+        for (deg, rtol) in [(3, 1e-10), (4, 1.0)] {
+            let mut dp = Dopri5::new(1);
+            let mut y = [0.0];
+            let t = dp
+                .advance(&mut Quadrature { deg }, &tol(rtol, 1.0), 0.0, &mut y, 1.0)
+                .unwrap();
+            assert_eq!(t, 1.0);
+            assert!(
+                (y[0] - exact(deg)).abs() < 8.0 * f64::EPSILON,
+                "degree {deg}: {}",
+                y[0]
+            );
+            assert_eq!(dp.counts(), (1, 0), "degree {deg}");
+        }
+    }
+
+    #[test]
+    fn global_error_follows_the_tolerance() {
+        // For an order-5 pair controlled on the order-4 estimate the global
+        // error scales about as tol (HNW sec. II.4, "tolerance
+        // proportionality"): over 10 periods of the oscillator it is about
+        // 2 to 3 tol per period (measured 29, 23 and 21 tol), so it stays
+        // below 50 tol and falls at least 50x per 100x of tolerance.
+        let w = 2.0;
+        let err = |rtol: f64| {
+            let mut dp = Dopri5::new(2);
+            let mut y = [1.0, 0.0];
+            let t_end = 10.0 * std::f64::consts::PI;
+            dp.advance(&mut Oscillator { w }, &tol(rtol, 1.0), 0.0, &mut y, t_end)
+                .unwrap();
+            let exact = [(w * t_end).cos(), -w * (w * t_end).sin()];
+            (y[0] - exact[0]).hypot((y[1] - exact[1]) / w)
+        };
+        let errs: Vec<f64> = [1e-4, 1e-6, 1e-8].iter().map(|&r| err(r)).collect();
+        for (e, r) in errs.iter().zip([1e-4, 1e-6, 1e-8]) {
+            assert!(*e < 50.0 * r, "rtol {r}: error {e}");
+        }
+        assert!(
+            errs[0] / errs[1] > 50.0 && errs[1] / errs[2] > 50.0,
+            "{errs:?}"
+        );
+    }
+
+    #[test]
+    fn an_accepted_step_costs_six_evaluations() {
+        // First same as last: 7 stages, the 7th is the next step's 1st; one
+        // evaluation starts each call. Decay with a loose tolerance and
+        // h_max = 0.1 accepts every step: 10 steps over 1 s.
+        let mut sys = Decay {
+            lambda: -1.0,
+            evals: 0,
+        };
+        let mut dp = Dopri5::new(1);
+        let mut y = [1.0];
+        dp.advance(&mut sys, &tol(1e-3, 0.1), 0.0, &mut y, 1.0)
+            .unwrap();
+        assert_eq!(dp.counts(), (10, 0));
+        assert_eq!(sys.evals, 1 + 6 * 10);
+        assert!((y[0] - (-1.0_f64).exp()).abs() < 1e-6);
+    }
+
+    #[test]
+    fn stiff_decay_is_kept_stable_by_the_step_control() {
+        // lambda = -1e4: DOPRI5's real stability limit is about 3.3 / 1e4,
+        // so steps near h_max = 0.1 would explode; the control keeps them
+        // near the limit (the mean step ends within 2x of 3.3e-4) and the
+        // solution decays (exact value 0 to 1e-4000).
+        let mut sys = Decay {
+            lambda: -1.0e4,
+            evals: 0,
+        };
+        let mut dp = Dopri5::new(1);
+        let mut y = [1.0];
+        dp.advance(&mut sys, &tol(1e-6, 0.1), 0.0, &mut y, 1.0)
+            .unwrap();
+        let (acc, rej) = dp.counts();
+        let mean_step = 1.0 / acc as f64;
+        assert!(y[0].abs() < 1e-6, "{}", y[0]);
+        assert!(
+            mean_step > 3.3e-4 / 2.0 && mean_step < 3.3e-4 * 1.2,
+            "{mean_step}"
+        );
+        assert!(rej < acc, "{acc} accepted, {rej} rejected");
+    }
+
+    #[test]
+    fn lands_exactly_and_splits_agree_to_the_tolerance() {
+        let run = |splits: &[f64]| {
+            let mut dp = Dopri5::new(2);
+            let mut y = [1.0, 0.0];
+            for w in splits.windows(2) {
+                let t = dp
+                    .advance(
+                        &mut Oscillator { w: 3.0 },
+                        &tol(1e-8, 0.05),
+                        w[0],
+                        &mut y,
+                        w[1] - w[0],
+                    )
+                    .unwrap();
+                assert_eq!(t, w[0] + (w[1] - w[0]));
+            }
+            y
+        };
+        let one = run(&[0.0, 2.0]);
+        let many = run(&[0.0, 0.001, 0.3337, 0.5, 1.999, 2.0]);
+        for i in 0..2 {
+            assert!((one[i] - many[i]).abs() < 1e-7, "{one:?} vs {many:?}");
+        }
+        // The same splits give the same bits: no memory between calls.
+        assert_eq!(
+            run(&[0.0, 0.7, 2.0]).map(f64::to_bits),
+            run(&[0.0, 0.7, 2.0]).map(f64::to_bits)
+        );
+    }
+
+    #[test]
+    fn errors_leave_the_state_untouched() {
+        for fail_at in [1, 2, 9, 20] {
+            let mut dp = Dopri5::new(1);
+            let mut y = [1.0];
+            let r = dp.advance(
+                &mut Failing { evals: 0, fail_at },
+                &tol(1e-6, 0.1),
+                0.0,
+                &mut y,
+                1.0,
+            );
+            assert_eq!(r, Err(AdaptiveError::System("flagged")));
+            assert_eq!(y, [1.0]);
+        }
+    }
+
+    #[test]
+    fn blow_up_and_a_spent_budget_fail_cleanly() {
+        // y' = y^2, y(0) = 1: y = 1/(1 - t) is infinite at t = 1. The steps
+        // shrink toward t = 1 until the step underflows: an error, with y
+        // as it was.
+        let mut dp = Dopri5::new(1);
+        let mut y = [1.0];
+        let r = dp.advance(&mut BlowUp, &tol(1e-6, 0.1), 0.0, &mut y, 2.0);
+        match r {
+            Err(AdaptiveError::StepSizeTooSmall { t, h }) => {
+                assert!((t - 1.0).abs() < 1e-3, "t = {t}");
+                assert!(h < 1e-3, "h = {h}");
+            }
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(y, [1.0]);
+        // A budget of 3 attempts cannot cover 1 s at h_max = 0.1.
+        let mut sys = Decay {
+            lambda: -1.0,
+            evals: 0,
+        };
+        let tight = Tolerances {
+            max_steps: 3,
+            ..tol(1e-6, 0.1)
+        };
+        let r = dp.advance(&mut sys, &tight, 0.0, &mut y, 1.0);
+        match r {
+            Err(AdaptiveError::TooManySteps { t, attempts }) => {
+                assert_eq!(attempts, 3);
+                assert!((t - 0.3).abs() < 1e-12, "t = {t}");
+            }
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(y, [1.0]);
+    }
+
+    #[test]
+    fn degenerate_arguments_do_not_hang() {
+        let mut dp = Dopri5::new(1);
+        let mut sys = Decay {
+            lambda: -1.0,
+            evals: 0,
+        };
+        let mut y = [1.0];
+        for h in [0.0, -1.0, f64::NAN] {
+            assert_eq!(
+                dp.advance(&mut sys, &tol(1e-6, 0.1), 2.0, &mut y, h),
+                Ok(2.0)
+            );
+        }
+        assert_eq!(sys.evals, 0);
+        // A non-positive h_max means no limit; a longer state resizes.
+        let mut y2 = [1.0, 0.0];
+        dp.advance(
+            &mut Oscillator { w: 1.0 },
+            &tol(1e-6, 0.0),
+            0.0,
+            &mut y2,
+            1.0,
+        )
+        .unwrap();
+        assert_eq!(dp.dim(), 2);
+        assert!((y2[0] - 1.0_f64.cos()).abs() < 1e-5);
+        // A NaN or infinite start or end time: an error at once, never a
+        // hang, and no evaluation.
+        let before = sys.evals;
+        for (t, h) in [(f64::NAN, 1.0), (f64::INFINITY, 1.0), (0.0, f64::INFINITY)] {
+            let r = dp.advance(&mut sys, &tol(1e-6, 0.1), t, &mut y, h);
+            assert!(
+                matches!(r, Err(AdaptiveError::StepSizeTooSmall { .. })),
+                "{r:?}"
+            );
+        }
+        assert_eq!(sys.evals, before);
+        assert_eq!(y, [1.0]);
+    }
+}

@@ -1,0 +1,160 @@
+//! The adaptive integrator (Dormand-Prince 5(4), `Params::tolerance` > 0)
+//! on the whole fish: its accuracy against a fine RK4 reference, how the
+//! error follows the tolerance, and what it costs in derivative evaluations
+//! against RK4 at the default 1 ms step.
+//!
+//! The integrator alone (order conditions, tolerance proportionality on
+//! problems with known solutions, stiff decay, failure modes) is tested in
+//! `model::adaptive`. The bounds here come from `cargo run --release
+//! --example step_study` (BENCHMARKS.md, section 5), which prints the same
+//! errors for more settings; each bound is 3x the figure measured there.
+//! Debug builds skip these (each needs a reference run of 40 000 steps).
+//!
+//! `cargo test --release --test physics_adaptive -- --nocapture`
+
+mod common;
+
+use common::{DEBUG, fish, max_abs, sample};
+use fish::model::{Inputs, Outputs, Params};
+
+/// Communication step and run length of the study.
+const COMM: f64 = 0.01;
+const RUN: f64 = 4.0;
+
+/// The fish from rest with its tail on the reference, 4 s in 10 ms steps.
+fn run(params: Params, inputs: &Inputs) -> (Vec<Outputs>, (u64, u64)) {
+    let mut f = fish(params);
+    f.place_tail_on_reference(inputs).expect("valid");
+    let out = sample(&mut f, inputs, RUN, COMM);
+    (out, f.adaptive_steps())
+}
+
+/// Fixed-step RK4 at 0.1 ms: its error is below 1e-10 of the errors
+/// measured here (RK4's error falls as dt^4 on this fish: at 1 ms it is
+/// already 1e-6 of the rms thrust, section 5 of BENCHMARKS.md).
+fn reference(inputs: &Inputs) -> Vec<Outputs> {
+    run(
+        Params {
+            internal_step: 1e-4,
+            ..Params::DEFAULT
+        },
+        inputs,
+    )
+    .0
+}
+
+fn adaptive(tolerance: f64) -> Params {
+    Params {
+        tolerance,
+        ..Params::DEFAULT
+    }
+}
+
+/// Largest position error [m], largest joint-angle error [rad], and the
+/// largest thrust error relative to the reference's rms thrust.
+fn errors(run: &[Outputs], reference: &[Outputs]) -> (f64, f64, f64) {
+    let pos = max_abs(
+        run.iter()
+            .zip(reference)
+            .map(|(a, b)| (a.eta.fixed_rows::<3>(0) - b.eta.fixed_rows::<3>(0)).norm()),
+    );
+    let joint = max_abs(run.iter().zip(reference).flat_map(|(a, b)| {
+        a.joints
+            .iter()
+            .zip(&b.joints)
+            .map(|(x, y)| x.theta - y.theta)
+            .collect::<Vec<_>>()
+    }));
+    let rms =
+        (reference.iter().map(|o| o.thrust().powi(2)).sum::<f64>() / reference.len() as f64).sqrt();
+    let thrust = max_abs(
+        run.iter()
+            .zip(reference)
+            .map(|(a, b)| a.thrust() - b.thrust()),
+    ) / rms;
+    (pos, joint, thrust)
+}
+
+#[test]
+fn adaptive_matches_the_fine_reference_at_cruise_and_at_the_servo_limit() {
+    if DEBUG {
+        return;
+    }
+    // (inputs, bounds on position, joint angle, thrust / rms) = 3x the
+    // study's figures at rtol 1e-6: 7.1e-9 m, 2.9e-8 rad, 1.5e-6 at the
+    // defaults; 1.3e-6 m, 3.3e-5 rad, 3.4e-4 at 2.8 Hz and 7.4 V, where the
+    // servo voltage saturates every half beat (a kink in the right-hand
+    // side that the step control must find).
+    let saturated = Inputs {
+        tbf: 2.8,
+        servo_voltage: 7.4,
+        ..Inputs::DEFAULT
+    };
+    for (name, inputs, bounds) in [
+        ("defaults", Inputs::DEFAULT, (2.1e-8, 8.7e-8, 4.5e-6)),
+        ("2.8 Hz, 7.4 V", saturated, (4.0e-6, 1.0e-4, 1.0e-3)),
+    ] {
+        let (out, _) = run(adaptive(1e-6), &inputs);
+        let (pos, joint, thrust) = errors(&out, &reference(&inputs));
+        eprintln!("{name}: position {pos:.2e} m, joint {joint:.2e} rad, thrust {thrust:.2e}");
+        assert!(pos < bounds.0, "{name}: position error {pos}");
+        assert!(joint < bounds.1, "{name}: joint error {joint}");
+        assert!(thrust < bounds.2, "{name}: thrust error {thrust}");
+    }
+}
+
+#[test]
+fn the_error_follows_the_tolerance() {
+    if DEBUG {
+        return;
+    }
+    // Tolerance proportionality (HNW sec. II.4): 100x tighter gives up to
+    // 100x smaller errors in the joint angles and the thrust (measured from
+    // 1e-5 to 1e-7: 5.4e-7 -> 4.8e-9 rad and 4.2e-5 -> 5.6e-7 of the rms
+    // thrust, 112x and 75x); asserted: more than 20x.
+    let reference = reference(&Inputs::DEFAULT);
+    let (_, joint_loose, thrust_loose) =
+        errors(&run(adaptive(1e-5), &Inputs::DEFAULT).0, &reference);
+    let (_, joint_tight, thrust_tight) =
+        errors(&run(adaptive(1e-7), &Inputs::DEFAULT).0, &reference);
+    eprintln!(
+        "joint {joint_loose:.2e} -> {joint_tight:.2e} rad, thrust {thrust_loose:.2e} -> {thrust_tight:.2e}"
+    );
+    assert!(
+        joint_loose / joint_tight > 20.0,
+        "{joint_loose} {joint_tight}"
+    );
+    assert!(
+        thrust_loose / thrust_tight > 20.0,
+        "{thrust_loose} {thrust_tight}"
+    );
+}
+
+#[test]
+fn adaptive_needs_a_third_of_rk4s_evaluations_for_the_same_accuracy() {
+    if DEBUG {
+        return;
+    }
+    // Evaluations per simulated second, counted, not timed: RK4 at 1 ms
+    // computes 4 per internal step (the first stage of a doStep and the
+    // refresh after it are the same evaluation, from the memo): 4000 per
+    // second. DOPRI5 computes 6 per attempted step: the first stage of a
+    // doStep comes from the memo of the previous refresh, and the refresh
+    // from the memo of the last stage. At the defaults and rtol 1e-6 this
+    // run counts 157 accepted and 38 rejected steps per second: 1 172
+    // evaluations, 0.29 of RK4's, at a thrust error 1.23x RK4's at 1 ms.
+    // Asserted: under 0.4 of the evaluations, within 2x of the error.
+    let reference = reference(&Inputs::DEFAULT);
+    let (rk4_out, _) = run(Params::DEFAULT, &Inputs::DEFAULT);
+    let (dp_out, (accepted, rejected)) = run(adaptive(1e-6), &Inputs::DEFAULT);
+    let rk4_evals = 4.0 / Params::DEFAULT.internal_step;
+    let dp_evals = 6.0 * (accepted + rejected) as f64 / RUN;
+    let (_, _, rk4_err) = errors(&rk4_out, &reference);
+    let (_, _, dp_err) = errors(&dp_out, &reference);
+    eprintln!(
+        "evaluations per s: RK4 {rk4_evals:.0}, DOPRI5 {dp_evals:.0} ({accepted} accepted, \
+         {rejected} rejected); thrust error RK4 {rk4_err:.2e}, DOPRI5 {dp_err:.2e}"
+    );
+    assert!(dp_evals < 0.4 * rk4_evals, "{dp_evals} vs {rk4_evals}");
+    assert!(dp_err < 2.0 * rk4_err, "{dp_err} vs {rk4_err}");
+}
