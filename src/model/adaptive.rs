@@ -322,34 +322,8 @@ impl Dopri5 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::test_support::{Decay, Failing, Oscillator};
     use std::convert::Infallible;
-
-    /// y' = lambda y, counting evaluations.
-    struct Decay {
-        lambda: f64,
-        evals: usize,
-    }
-    impl OdeSystem for Decay {
-        type Error = Infallible;
-        fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
-            self.evals += 1;
-            dy[0] = self.lambda * y[0];
-            Ok(())
-        }
-    }
-
-    /// y'' = -w^2 y as (y, y').
-    struct Oscillator {
-        w: f64,
-    }
-    impl OdeSystem for Oscillator {
-        type Error = Infallible;
-        fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
-            dy[0] = y[1];
-            dy[1] = -self.w * self.w * y[0];
-            Ok(())
-        }
-    }
 
     /// y' = p(t), a polynomial of degree `deg` with unit coefficients.
     struct Quadrature {
@@ -363,24 +337,7 @@ mod tests {
         }
     }
 
-    /// Fails on the `fail_at`-th evaluation.
-    struct Failing {
-        evals: usize,
-        fail_at: usize,
-    }
-    impl OdeSystem for Failing {
-        type Error = &'static str;
-        fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), &'static str> {
-            self.evals += 1;
-            if self.evals == self.fail_at {
-                return Err("flagged");
-            }
-            dy[0] = -y[0];
-            Ok(())
-        }
-    }
-
-    /// y' = 1/(1 - t): finite-time blow-up at t = 1.
+    /// y' = y^2: from y(0) = 1, y = 1/(1 - t) blows up at t = 1.
     struct BlowUp;
     impl OdeSystem for BlowUp {
         type Error = Infallible;
@@ -561,8 +518,8 @@ mod tests {
     #[test]
     fn errors_leave_the_state_untouched() {
         for fail_at in [1, 2, 9, 20] {
-            let mut dp = Dopri5::new(1);
-            let mut y = [1.0];
+            let mut dp = Dopri5::new(2);
+            let mut y = [1.0, 0.5];
             let r = dp.advance(
                 &mut Failing { evals: 0, fail_at },
                 &tol(1e-6, 0.1),
@@ -571,7 +528,7 @@ mod tests {
                 1.0,
             );
             assert_eq!(r, Err(AdaptiveError::System("flagged")));
-            assert_eq!(y, [1.0]);
+            assert_eq!(y, [1.0, 0.5]);
         }
     }
 

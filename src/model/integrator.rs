@@ -237,34 +237,8 @@ impl Rk4 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::test_support::{Decay, Failing, Oscillator};
     use std::convert::Infallible;
-
-    /// y' = lambda y, exact solution y0 exp(lambda t). Counts evaluations.
-    struct Decay {
-        lambda: f64,
-        evals: usize,
-    }
-    impl OdeSystem for Decay {
-        type Error = Infallible;
-        fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
-            self.evals += 1;
-            dy[0] = self.lambda * y[0];
-            Ok(())
-        }
-    }
-
-    /// y'' = -w^2 y as (y, y'), exact solution cos(w t) for (1, 0).
-    struct Oscillator {
-        w: f64,
-    }
-    impl OdeSystem for Oscillator {
-        type Error = Infallible;
-        fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
-            dy[0] = y[1];
-            dy[1] = -self.w * self.w * y[0];
-            Ok(())
-        }
-    }
 
     /// Van der Pol, x'' - mu (1 - x^2) x' + x = 0: smooth and nonlinear.
     struct VanDerPol {
@@ -287,24 +261,6 @@ mod tests {
         type Error = Infallible;
         fn derivative(&mut self, t: f64, _y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
             dy[0] = 4.0 * t * t * t;
-            Ok(())
-        }
-    }
-
-    /// Fails on the `fail_at`-th evaluation (counting from 1).
-    struct Failing {
-        evals: usize,
-        fail_at: usize,
-    }
-    impl OdeSystem for Failing {
-        type Error = &'static str;
-        fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), &'static str> {
-            self.evals += 1;
-            if self.evals == self.fail_at {
-                return Err("flagged");
-            }
-            dy[0] = -y[0];
-            dy[1] = y[0];
             Ok(())
         }
     }

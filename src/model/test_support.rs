@@ -38,3 +38,52 @@ impl Rng {
         Vector6::from_fn(|_, _| self.next())
     }
 }
+
+/// y' = lambda y, exact solution y0 exp(lambda t); counts its evaluations.
+/// (The integrators' tests share it.)
+pub(crate) struct Decay {
+    pub(crate) lambda: f64,
+    pub(crate) evals: usize,
+}
+
+impl super::integrator::OdeSystem for Decay {
+    type Error = std::convert::Infallible;
+    fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
+        self.evals += 1;
+        dy[0] = self.lambda * y[0];
+        Ok(())
+    }
+}
+
+/// y'' = -w^2 y as (y, y'), exact solution cos(w t) for (1, 0).
+pub(crate) struct Oscillator {
+    pub(crate) w: f64,
+}
+
+impl super::integrator::OdeSystem for Oscillator {
+    type Error = std::convert::Infallible;
+    fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
+        dy[0] = y[1];
+        dy[1] = -self.w * self.w * y[0];
+        Ok(())
+    }
+}
+
+/// y' = (-y0, y0), failing on its `fail_at`-th evaluation (counting from 1).
+pub(crate) struct Failing {
+    pub(crate) evals: usize,
+    pub(crate) fail_at: usize,
+}
+
+impl super::integrator::OdeSystem for Failing {
+    type Error = &'static str;
+    fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), &'static str> {
+        self.evals += 1;
+        if self.evals == self.fail_at {
+            return Err("flagged");
+        }
+        dy[0] = -y[0];
+        dy[1] = y[0];
+        Ok(())
+    }
+}
