@@ -131,7 +131,7 @@ fn the_error_follows_the_tolerance() {
 }
 
 #[test]
-fn adaptive_needs_a_third_of_rk4s_evaluations_for_the_same_accuracy() {
+fn adaptive_needs_a_third_of_rk4s_evaluations_at_rk4s_thrust_error() {
     if DEBUG {
         return;
     }

@@ -3,7 +3,7 @@
 
 ``python -m fishtools.sweep [--fmu PATH] [--tbf START STOP STEP]
 [--wavelength M ...] [--servo-voltage V ...] [--workers N]
-[--scheduler ADDRESS] [--out DIR]``
+[--scheduler ADDRESS] [--out DIR] [--integrator-tolerance 1e-6]``
 
 Each grid point is one run of fish.fmu from rest. The run goes on window
 by window, each window a whole number of tail-beat cycles (about 2 s); the
@@ -74,6 +74,10 @@ class Settings:
     atol: float = 1e-4  #: absolute tolerance on the speed [m/s]
     max_sample: float = 0.05  #: longest communication step [s]
     min_samples: int = 20  #: fewest communication steps per cycle
+    #: The FMU's parameter ``tolerance``: 0 keeps its default (RK4 at 1 ms);
+    #: 1e-6 selects the adaptive integrator: the default sweep 2.5x faster,
+    #: speeds within 2.5e-4 of RK4's (BENCHMARKS.md, section 5).
+    integrator_tolerance: float = 0.0
 
 
 def grid(tbfs, wavelengths, voltages=(6.0,)) -> list[Point]:
@@ -92,8 +96,11 @@ def steady_speed(fish: FishFMU, point: Point, settings: Settings = Settings()) -
     n_steps = max(settings.min_samples, math.ceil(period / settings.max_sample))
     h = period / n_steps
     cycles = max(1, round(settings.window / period))
-    fish.start({"tbf": point.tbf, "wavelength": point.wavelength,
-                "servo_voltage": point.servo_voltage})
+    values = {"tbf": point.tbf, "wavelength": point.wavelength,
+              "servo_voltage": point.servo_voltage}
+    if settings.integrator_tolerance > 0.0:
+        values["tolerance"] = settings.integrator_tolerance
+    fish.start(values)
     names = ["x", "y", "tail_tip_lateral", "electrical_power"]
     speeds: list[float] = []
     pos = fish.get(["x", "y"])
@@ -339,10 +346,14 @@ def main(argv=None) -> int:
                         help=f"longest run [s] (default: {Settings.t_max:g})")
     parser.add_argument("--rtol", type=float, default=Settings.rtol,
                         help=f"relative tolerance of the steady speed (default: {Settings.rtol:g})")
+    parser.add_argument("--integrator-tolerance", type=float, default=0.0,
+                        help="the FMU's parameter tolerance: 0 (default) keeps its RK4, "
+                             "1e-6 the adaptive integrator (about 2.5x faster, speeds within 3e-4)")
     args = parser.parse_args(argv)
 
     points = grid(frange(*args.tbf), args.wavelength, args.servo_voltage)
-    settings = Settings(t_max=args.t_max, rtol=args.rtol)
+    settings = Settings(t_max=args.t_max, rtol=args.rtol,
+                        integrator_tolerance=args.integrator_tolerance)
     try:
         fmu = resolve_fmu(args.fmu)
     except FileNotFoundError as e:

@@ -107,3 +107,21 @@ def test_grid_helpers():
     # No tail beats, no cycles to average over: refused before any FMU call.
     with pytest.raises(ValueError):
         sweep.steady_speed(None, sweep.Point(0.0, 0.74))
+
+
+def test_the_adaptive_integrator_gives_the_same_speeds(fmu_path, local_rows):
+    # integrator_tolerance = 1e-6 switches the FMU to its adaptive
+    # integrator. Against RK4 at 0.25 ms its steady speeds are off by 1.2e-6
+    # (1 Hz, 0.5 m) and 1.9e-5 (1.5 Hz, 1.1 m), RK4's at 1 ms by 9.5e-8 and
+    # 3.4e-8: both far inside the sweep's own 1 % tolerance, so each run
+    # stops at the same window; asserted: the two within 1e-4.
+    points, rows = local_rows
+    settings = sweep.Settings(rtol=SETTINGS.rtol, atol=SETTINGS.atol, t_max=SETTINGS.t_max,
+                              integrator_tolerance=1e-6)
+    subset = [points[1], points[6]]
+    adaptive = sweep.sweep(subset, fmu_path, settings, workers=0, progress=False)
+    for p, a in zip(subset, adaptive):
+        r = rows[points.index(p)]
+        assert a["t_end"] == r["t_end"], (p, a["t_end"], r["t_end"])
+        assert abs(a["speed"] - r["speed"]) < 1e-4 * r["speed"], (p, a["speed"], r["speed"])
+        assert a["speed"] != r["speed"]  # the other integrator did run
