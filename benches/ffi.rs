@@ -237,10 +237,12 @@ fn main() {
     // The adaptive integrator (Dormand-Prince 5(4), max_step 15 ms) against
     // the default RK4 at 1 ms, the three settings timed in turn in each of
     // 7 rounds (so that all see the same load): 30 s simulated per run at
-    // 10 ms steps, 10 s at 1 ms. Medians of the RTFs and of the per-round
-    // ratios to RK4.
+    // 10 ms steps, 10 s at 1 ms. Medians of the RTFs, the median of the
+    // per-round ratios to RK4 and the ratio of the medians (they differ
+    // when the load changes between rounds).
     println!(
-        "integrator           step  RTF(wall)  ratio to RK4  [1 instance, medians of 7 rounds]"
+        "integrator           step  RTF(wall)  median of ratios  ratio of medians  \
+         [1 instance, 7 rounds]"
     );
     let settings: [(&str, &[(fish::slave::Var, f64)]); 3] = [
         ("RK4 1 ms (default)", &[]),
@@ -263,13 +265,15 @@ fn main() {
                 rtf[k].push(steps as f64 * h / wall.as_secs_f64());
             }
         }
+        let rk4 = median(rtf[0].clone());
         for (k, (name, _)) in settings.iter().enumerate() {
             let ratios: Vec<f64> = rtf[k].iter().zip(&rtf[0]).map(|(a, b)| a / b).collect();
+            let this = median(rtf[k].clone());
             println!(
-                "{name:<19}  {:>3} ms  {:>9.1}  {:>12.2}",
+                "{name:<19}  {:>3} ms  {this:>9.1}  {:>16.2}  {:>16.2}",
                 h * 1e3,
-                median(rtf[k].clone()),
-                median(ratios)
+                median(ratios),
+                this / rk4
             );
         }
     }

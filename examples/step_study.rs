@@ -3,7 +3,9 @@
 //! The fish starts from rest with its tail on the reference and swims 4 s in
 //! 10 ms communication steps at five operating points. Each integrator
 //! setting is compared with fixed-step RK4 at 0.1 ms (whose own error is
-//! below 1e-10 of these figures: RK4's error falls as dt^4, section 5) at
+//! 1e-4 of RK4's at 1 ms where the right-hand side is smooth, at 1 Hz, as
+//! dt^4, and at most 0.1 of it where the servos saturate, at 2.8 Hz, where
+//! the observed order is 1 to 3: tests/physics_adaptive.rs) at
 //! the 400 communication points: the largest position error, joint-angle
 //! error and thrust error (relative to the reference's rms thrust), and the
 //! relative errors of the mean speed and mean power over the run. The cost

@@ -8,30 +8,48 @@
 //! `model::adaptive`. The bounds here come from `cargo run --release
 //! --example step_study` (BENCHMARKS.md, section 5), which prints the same
 //! errors for more settings; each bound is 3x the figure measured there.
-//! Debug builds skip these (each needs a reference run of 40 000 steps).
+//! Debug builds ignore these (each needs a reference run of 40 000 steps).
 //!
 //! `cargo test --release --test physics_adaptive -- --nocapture`
 
 mod common;
 
-use common::{DEBUG, fish, max_abs, sample};
+use common::{fish, max_abs, sample};
 use fish::model::{Inputs, Outputs, Params};
 
 /// Communication step and run length of the study.
 const COMM: f64 = 0.01;
 const RUN: f64 = 4.0;
 
-/// The fish from rest with its tail on the reference, 4 s in 10 ms steps.
-fn run(params: Params, inputs: &Inputs) -> (Vec<Outputs>, (u64, u64)) {
-    let mut f = fish(params);
-    f.place_tail_on_reference(inputs).expect("valid");
-    let out = sample(&mut f, inputs, RUN, COMM);
-    (out, f.adaptive_steps())
+/// What a run reports: the outputs after each step, the adaptive
+/// integrator's accepted and rejected steps, and the derivative
+/// evaluations computed during the steps.
+struct Run {
+    out: Vec<Outputs>,
+    steps: (u64, u64),
+    evaluations: u64,
 }
 
-/// Fixed-step RK4 at 0.1 ms: its error is below 1e-10 of the errors
-/// measured here (RK4's error falls as dt^4 on this fish: at 1 ms it is
-/// already 1e-6 of the rms thrust, section 5 of BENCHMARKS.md).
+/// The fish from rest with its tail on the reference, 4 s in 10 ms steps.
+fn run(params: Params, inputs: &Inputs) -> Run {
+    let mut f = fish(params);
+    f.place_tail_on_reference(inputs).expect("valid");
+    let before = f.evaluations();
+    let out = sample(&mut f, inputs, RUN, COMM);
+    Run {
+        out,
+        steps: f.adaptive_steps(),
+        evaluations: f.evaluations() - before,
+    }
+}
+
+/// Fixed-step RK4 at 0.1 ms. Its own error: where the right-hand side is
+/// smooth (1 Hz) RK4's error falls as dt^4, so it is 1e-4 of RK4's at 1 ms
+/// (thrust 1.3e-6 of its rms), 1e-10 of the rms; where the servos saturate
+/// (2.8 Hz) the observed order is 1 to 3 (BENCHMARKS.md section 5), so it
+/// is at most 0.1 of RK4's at 1 ms there (thrust 1.3e-4), 1.3e-5: 4 % of
+/// the adaptive integrator's error measured at that point, and inside the
+/// margin of every bound.
 fn reference(inputs: &Inputs) -> Vec<Outputs> {
     run(
         Params {
@@ -40,7 +58,7 @@ fn reference(inputs: &Inputs) -> Vec<Outputs> {
         },
         inputs,
     )
-    .0
+    .out
 }
 
 fn adaptive(tolerance: f64) -> Params {
@@ -76,10 +94,11 @@ fn errors(run: &[Outputs], reference: &[Outputs]) -> (f64, f64, f64) {
 }
 
 #[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: a reference run of 40 000 steps"
+)]
 fn adaptive_matches_the_fine_reference_at_cruise_and_at_the_servo_limit() {
-    if DEBUG {
-        return;
-    }
     // (inputs, bounds on position, joint angle, thrust / rms) = 3x the
     // study's figures at rtol 1e-6: 7.1e-9 m, 2.9e-8 rad, 1.5e-6 at the
     // defaults; 1.3e-6 m, 3.3e-5 rad, 3.4e-4 at 2.8 Hz and 7.4 V, where the
@@ -92,10 +111,10 @@ fn adaptive_matches_the_fine_reference_at_cruise_and_at_the_servo_limit() {
     };
     for (name, inputs, bounds) in [
         ("defaults", Inputs::DEFAULT, (2.1e-8, 8.7e-8, 4.5e-6)),
-        ("2.8 Hz, 7.4 V", saturated, (4.0e-6, 1.0e-4, 1.0e-3)),
+        ("2.8 Hz, 7.4 V", saturated, (4.0e-6, 1.0e-4, 1.03e-3)),
     ] {
-        let (out, _) = run(adaptive(1e-6), &inputs);
-        let (pos, joint, thrust) = errors(&out, &reference(&inputs));
+        let adaptive_run = run(adaptive(1e-6), &inputs);
+        let (pos, joint, thrust) = errors(&adaptive_run.out, &reference(&inputs));
         eprintln!("{name}: position {pos:.2e} m, joint {joint:.2e} rad, thrust {thrust:.2e}");
         assert!(pos < bounds.0, "{name}: position error {pos}");
         assert!(joint < bounds.1, "{name}: joint error {joint}");
@@ -104,19 +123,20 @@ fn adaptive_matches_the_fine_reference_at_cruise_and_at_the_servo_limit() {
 }
 
 #[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: a reference run of 40 000 steps"
+)]
 fn the_error_follows_the_tolerance() {
-    if DEBUG {
-        return;
-    }
     // Tolerance proportionality (HNW sec. II.4): 100x tighter gives up to
     // 100x smaller errors in the joint angles and the thrust (measured from
     // 1e-5 to 1e-7: 5.4e-7 -> 4.8e-9 rad and 4.2e-5 -> 5.6e-7 of the rms
     // thrust, 112x and 75x); asserted: more than 20x.
     let reference = reference(&Inputs::DEFAULT);
     let (_, joint_loose, thrust_loose) =
-        errors(&run(adaptive(1e-5), &Inputs::DEFAULT).0, &reference);
+        errors(&run(adaptive(1e-5), &Inputs::DEFAULT).out, &reference);
     let (_, joint_tight, thrust_tight) =
-        errors(&run(adaptive(1e-7), &Inputs::DEFAULT).0, &reference);
+        errors(&run(adaptive(1e-7), &Inputs::DEFAULT).out, &reference);
     eprintln!(
         "joint {joint_loose:.2e} -> {joint_tight:.2e} rad, thrust {thrust_loose:.2e} -> {thrust_tight:.2e}"
     );
@@ -131,26 +151,31 @@ fn the_error_follows_the_tolerance() {
 }
 
 #[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: a reference run of 40 000 steps"
+)]
 fn adaptive_needs_a_third_of_rk4s_evaluations_at_rk4s_thrust_error() {
-    if DEBUG {
-        return;
-    }
-    // Evaluations per simulated second, counted, not timed: RK4 at 1 ms
-    // computes 4 per internal step (the first stage of a doStep and the
-    // refresh after it are the same evaluation, from the memo): 4000 per
-    // second. DOPRI5 computes 6 per attempted step: the first stage of a
-    // doStep comes from the memo of the previous refresh, and the refresh
-    // from the memo of the last stage. At the defaults and rtol 1e-6 this
-    // run counts 157 accepted and 38 rejected steps per second: 1 172
-    // evaluations, 0.29 of RK4's, at a thrust error 1.23x RK4's at 1 ms.
-    // Asserted: under 0.4 of the evaluations, within 2x of the error.
+    // Evaluations computed during the 400 doSteps of 10 ms, counted by the
+    // model. RK4 at 1 ms: 40 per doStep (the first stage of a doStep is the
+    // refresh that ended the previous one, from the memo; 39 more stages
+    // and the refresh at the end), 4 000 per second. DOPRI5: exactly 6 per
+    // attempted step (the first stage from the memo of the previous
+    // refresh, and the refresh from the memo of the last stage, which is
+    // at the end state). At the defaults and rtol 1e-6: 157 accepted and 38
+    // rejected steps per second, 1 172 evaluations, 0.29 of RK4's, at a
+    // thrust error 1.23x RK4's at 1 ms. Asserted: the counts as described,
+    // under 0.4 of the evaluations, within 2x of the thrust error.
     let reference = reference(&Inputs::DEFAULT);
-    let (rk4_out, _) = run(Params::DEFAULT, &Inputs::DEFAULT);
-    let (dp_out, (accepted, rejected)) = run(adaptive(1e-6), &Inputs::DEFAULT);
-    let rk4_evals = 4.0 / Params::DEFAULT.internal_step;
-    let dp_evals = 6.0 * (accepted + rejected) as f64 / RUN;
-    let (_, _, rk4_err) = errors(&rk4_out, &reference);
-    let (_, _, dp_err) = errors(&dp_out, &reference);
+    let rk4 = run(Params::DEFAULT, &Inputs::DEFAULT);
+    let dp = run(adaptive(1e-6), &Inputs::DEFAULT);
+    let steps = (RUN / COMM).round() as u64;
+    assert_eq!(rk4.evaluations, 40 * steps);
+    let (accepted, rejected) = dp.steps;
+    assert_eq!(dp.evaluations, 6 * (accepted + rejected));
+    let (rk4_evals, dp_evals) = (rk4.evaluations as f64 / RUN, dp.evaluations as f64 / RUN);
+    let (_, _, rk4_err) = errors(&rk4.out, &reference);
+    let (_, _, dp_err) = errors(&dp.out, &reference);
     eprintln!(
         "evaluations per s: RK4 {rk4_evals:.0}, DOPRI5 {dp_evals:.0} ({accepted} accepted, \
          {rejected} rejected); thrust error RK4 {rk4_err:.2e}, DOPRI5 {dp_err:.2e}"

@@ -33,8 +33,10 @@
 //! (time and y) saved and restored continues bit for bit, and the same
 //! communication points give the same result. Carrying the last step size
 //! over (as integrators for a single long run do) saved 8 % of the attempted
-//! steps in a study at 10 ms communication steps (examples/step_study.rs,
-//! rtol 1e-6): not worth a second thing to save with the state.
+//! steps at 10 ms communication steps and rtol 1e-6 (195 against 180 per
+//! second at the defaults, measured with a temporary switch during the
+//! study of examples/step_study.rs, not kept): not worth a second thing to
+//! save with the state.
 
 use super::integrator::OdeSystem;
 
@@ -169,8 +171,11 @@ impl Dopri5 {
     /// Integrates from `t` to exactly `t + h` with error control, and
     /// returns `t + h`.
     ///
-    /// Atomic: on `Err`, `y` is as it was at the call.
-    /// Non-finite stage values count as a rejected step (the step shrinks);
+    /// Atomic: on `Err`, `y` is as it was at the call. A stage or result
+    /// state that is not finite counts as a rejected step (the step
+    /// shrinks); an error from the system's derivative ends the call (the
+    /// fish's non-finite, pitch-singularity and singular-mass-matrix errors
+    /// do, as with RK4);
     /// `h <= 0` or NaN leaves everything unchanged; a non-finite `t` or
     /// `t + h` is [`AdaptiveError::StepSizeTooSmall`] without an evaluation.
     pub fn advance<S: OdeSystem>(
@@ -464,7 +469,8 @@ mod tests {
     fn stiff_decay_is_kept_stable_by_the_step_control() {
         // lambda = -1e4: DOPRI5's real stability limit is about 3.3 / 1e4,
         // so steps near h_max = 0.1 would explode; the control keeps them
-        // near the limit (the mean step ends within 2x of 3.3e-4) and the
+        // near the limit (the mean step ends between 0.5 and 1.2 times
+        // 3.3e-4) and the
         // solution decays (exact value 0 to 1e-4000).
         let mut sys = Decay {
             lambda: -1.0e4,
@@ -484,34 +490,58 @@ mod tests {
         assert!(rej < acc, "{acc} accepted, {rej} rejected");
     }
 
+    /// The oscillator, recording the time of its last evaluation.
+    struct Timed {
+        w: f64,
+        last: f64,
+    }
+    impl OdeSystem for Timed {
+        type Error = Infallible;
+        fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
+            self.last = t;
+            dy[0] = y[1];
+            dy[1] = -self.w * self.w * y[0];
+            Ok(())
+        }
+    }
+
     #[test]
     fn lands_exactly_and_splits_agree_to_the_tolerance() {
-        let run = |splits: &[f64]| {
-            let mut dp = Dopri5::new(2);
+        // Each call's last stage is evaluated at exactly its end time, the
+        // state the output refresh then sees; splits change the result only
+        // at the level of the tolerance (rtol 1e-8 over 2 s: within 1e-7).
+        let run = |dp: &mut Dopri5, splits: &[f64]| {
             let mut y = [1.0, 0.0];
+            let mut sys = Timed { w: 3.0, last: 0.0 };
             for w in splits.windows(2) {
-                let t = dp
-                    .advance(
-                        &mut Oscillator { w: 3.0 },
-                        &tol(1e-8, 0.05),
-                        w[0],
-                        &mut y,
-                        w[1] - w[0],
-                    )
+                let end = w[0] + (w[1] - w[0]);
+                dp.advance(&mut sys, &tol(1e-8, 0.05), w[0], &mut y, w[1] - w[0])
                     .unwrap();
-                assert_eq!(t, w[0] + (w[1] - w[0]));
+                assert_eq!(sys.last.to_bits(), end.to_bits(), "call ending at {end}");
             }
             y
         };
-        let one = run(&[0.0, 2.0]);
-        let many = run(&[0.0, 0.001, 0.3337, 0.5, 1.999, 2.0]);
+        let one = run(&mut Dopri5::new(2), &[0.0, 2.0]);
+        let many = run(&mut Dopri5::new(2), &[0.0, 0.001, 0.3337, 0.5, 1.999, 2.0]);
         for i in 0..2 {
             assert!((one[i] - many[i]).abs() < 1e-7, "{one:?} vs {many:?}");
         }
-        // The same splits give the same bits: no memory between calls.
+        // No memory between calls: an integrator that has just integrated
+        // something else gives the bits of a fresh one.
+        let fresh = run(&mut Dopri5::new(2), &[0.0, 0.7, 2.0]);
+        let mut used = Dopri5::new(2);
+        let mut other = [0.3, -2.0];
+        used.advance(
+            &mut Oscillator { w: 7.0 },
+            &tol(1e-4, 0.5),
+            5.0,
+            &mut other,
+            1.3,
+        )
+        .unwrap();
         assert_eq!(
-            run(&[0.0, 0.7, 2.0]).map(f64::to_bits),
-            run(&[0.0, 0.7, 2.0]).map(f64::to_bits)
+            run(&mut used, &[0.0, 0.7, 2.0]).map(f64::to_bits),
+            fresh.map(f64::to_bits)
         );
     }
 

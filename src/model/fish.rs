@@ -129,10 +129,13 @@ pub enum ModelError {
     /// The adaptive integrator attempted its budget of steps for one advance
     /// (see [`adaptive_step_budget`]) and reached only this time \[s\].
     TooManySteps { time: f64, attempts: u64 },
+    /// A step \[s\] longer than the adaptive integrator's budget allows in
+    /// one advance (the limit \[s\]); refused before any work.
+    StepTooLong { step: f64, limit: f64 },
 }
 
 /// The adaptive integrator's absolute tolerance is the relative one times
-/// this scale \[state units: m, rad, m/s, rad/s\]: errors below a
+/// this scale (a choice, not from a source) \[state units: m, rad, m/s, rad/s\]: errors below a
 /// micrometre or microradian per unit of rtol / 1e-3 count as noise on states
 /// that pass through zero (sway, roll, joint rates).
 pub const ABSOLUTE_TOLERANCE_SCALE: f64 = 1e-3;
@@ -148,27 +151,30 @@ pub const MAX_TOLERANCE: f64 = 1e-2;
 /// FMU's limit on fixed steps is the same number).
 pub const MAX_ADAPTIVE_STEPS: u64 = 10_000_000;
 
-/// How many times more steps than `h / max_step` one advance may attempt.
-/// Measured over 2 s from rest at the default max_step (15 ms): 2.8 per
-/// max_step at the defaults and rtol 1e-6, 32 at the smallest tolerance
-/// 1e-12, 64 with roll_damping at its largest, 100 N m s/rad (stiff).
-pub const ADAPTIVE_STEPS_PER_MAX_STEP: u64 = 1000;
+/// The unit of the adaptive integrator's step budget \[s\]: the default
+/// `max_step` (or `max_step` itself where it is smaller).
+pub const BUDGET_SPAN: f64 = 0.015;
+
+/// Attempted steps one advance may take per [`BUDGET_SPAN`] of its length.
+/// Measured over 2 s from rest at max_step 15 ms: 2.8 per span at the
+/// defaults and rtol 1e-6, 32 at the smallest tolerance 1e-12, 64 with
+/// roll_damping at its largest, 100 N m s/rad (stiff): 1 000 leaves a
+/// margin of 15x over the stiffest of them.
+pub const ADAPTIVE_STEPS_PER_SPAN: u64 = 1000;
 
 /// The attempted steps one advance of `h` may take with the adaptive
-/// integrator: 1 000 plus [`ADAPTIVE_STEPS_PER_MAX_STEP`] per `max_step` in
-/// `h`, at most [`MAX_ADAPTIVE_STEPS`]. The work of a call stays in
-/// proportion to its length, so a step size that collapses (a stiff or
-/// singular configuration) ends a 10 ms call in an error within about
-/// 25 ms instead of running to the global cap (about two minutes).
-pub fn adaptive_step_budget(h: f64, max_step: f64) -> u64 {
-    let spans = (h / max_step).ceil();
-    let budget = 1000.0 + ADAPTIVE_STEPS_PER_MAX_STEP as f64 * spans;
-    // `as` saturates, and NaN (from a NaN ratio) maps to 0: use the cap.
-    if budget.is_finite() && budget < MAX_ADAPTIVE_STEPS as f64 {
-        budget as u64
-    } else {
-        MAX_ADAPTIVE_STEPS
-    }
+/// integrator: 1 000 plus [`ADAPTIVE_STEPS_PER_SPAN`] per span of
+/// `min(max_step, BUDGET_SPAN)` in `h`; `None` where that exceeds
+/// [`MAX_ADAPTIVE_STEPS`] (a call longer than 9 999 spans, 150 s at the
+/// default max_step), which is refused before any work: split it. The work
+/// of a call stays in proportion to its length, so a step size that
+/// collapses (a stiff or singular configuration) ends a 10 ms call within
+/// about 25 ms, and no call runs to the cap unless it asked for that much.
+pub fn adaptive_step_budget(h: f64, max_step: f64) -> Option<u64> {
+    let spans = (h / max_step.min(BUDGET_SPAN)).ceil();
+    let budget = 1000.0 + ADAPTIVE_STEPS_PER_SPAN as f64 * spans;
+    // NaN (from a NaN ratio) fails the comparison: refused.
+    (budget <= MAX_ADAPTIVE_STEPS as f64).then_some(budget as u64)
 }
 
 impl std::fmt::Display for ModelError {
@@ -202,8 +208,15 @@ impl std::fmt::Display for ModelError {
                 write!(
                     f,
                     "the adaptive integrator attempted {attempts} steps and reached only \
-                     t = {time} s (more than {ADAPTIVE_STEPS_PER_MAX_STEP} per max_step: \
-                     lower max_step, raise the tolerance or take a shorter step)"
+                     t = {time} s (more than {ADAPTIVE_STEPS_PER_SPAN} per {BUDGET_SPAN} s: \
+                     raise the tolerance, make the model less stiff or take a shorter step)"
+                )
+            }
+            ModelError::StepTooLong { step, limit } => {
+                write!(
+                    f,
+                    "a step of {step} s is longer than the {limit} s the adaptive integrator \
+                     may cover in one call: split it"
                 )
             }
         }
@@ -357,6 +370,9 @@ struct Workspace {
     /// The outputs `assemble` computed on the way (read by output
     /// evaluations, including one answered from the memo).
     recorded: Recorded,
+    /// Derivative evaluations computed in full (not answered by the memo),
+    /// for tests and studies of the integrators' cost.
+    evaluations: u64,
     /// The last wave fit: phase phi and wave (c1, c2, A, k), bit patterns,
     /// whose references are in `wave_refs`.
     wave_key: Option<[u64; 5]>,
@@ -465,6 +481,7 @@ impl Workspace {
             servo: vec![ServoState::default(); n],
             memo: Memo::new(Layout { n }.len()),
             recorded: Recorded::default(),
+            evaluations: 0,
             wave_key: None,
         }
     }
@@ -604,6 +621,12 @@ impl Fish {
         self.dopri.counts()
     }
 
+    /// Derivative evaluations computed so far (those the memo answered do
+    /// not count), including the output refreshes.
+    pub fn evaluations(&self) -> u64 {
+        self.ws.evaluations
+    }
+
     /// Number of tail links n.
     pub fn links(&self) -> usize {
         self.body.tail.len()
@@ -681,10 +704,13 @@ impl Fish {
         self.advance_interpolated(inputs, &Inputs::CONSTANT, h)
     }
 
-    /// Advances the fish by `h` seconds (any h > 0: whole internal steps on
-    /// the grid plus partial steps, landing exactly at t + h) with inputs
-    /// `inputs + rates * (t' - t)`. The step is atomic: on error, the fish is
-    /// left exactly as it was.
+    /// Advances the fish by `h` seconds (any h > 0, landing exactly at t + h)
+    /// with inputs `inputs + rates * (t' - t)`: with RK4 (`tolerance` = 0) in
+    /// whole internal steps on the grid plus partial steps, with the
+    /// adaptive integrator in steps of its own choosing, within the budget
+    /// of [`adaptive_step_budget`] (a call too long for it is refused before
+    /// any work). The step is atomic: on error, the fish is left exactly as
+    /// it was.
     pub fn advance_interpolated(
         &mut self,
         inputs: &Inputs,
@@ -711,11 +737,19 @@ impl Fish {
         let dt = self.body.params.internal_step;
         let rtol = self.body.params.tolerance;
         let result = if rtol > 0.0 {
+            let max_step = self.body.params.max_step;
+            let Some(max_steps) = adaptive_step_budget(h, max_step) else {
+                return Err(ModelError::StepTooLong {
+                    step: h,
+                    limit: (MAX_ADAPTIVE_STEPS / ADAPTIVE_STEPS_PER_SPAN - 1) as f64
+                        * max_step.min(BUDGET_SPAN),
+                });
+            };
             let tol = Tolerances {
                 rtol,
                 atol: rtol * ABSOLUTE_TOLERANCE_SCALE,
-                h_max: self.body.params.max_step,
-                max_steps: adaptive_step_budget(h, self.body.params.max_step),
+                h_max: max_step,
+                max_steps,
             };
             self.dopri
                 .advance(&mut sys, &tol, t0, &mut self.state, h)
@@ -1325,6 +1359,7 @@ impl OdeSystem for Dynamics<'_> {
             }
             return Ok(());
         }
+        self.ws.evaluations += 1;
         let inputs = self.assemble(t, y)?;
         let body = self.body;
         let p = &body.params;
@@ -1670,32 +1705,43 @@ mod tests {
 
     #[test]
     fn the_adaptive_step_budget_is_in_proportion_to_the_call() {
-        assert_eq!(adaptive_step_budget(0.01, 0.015), 2000);
-        assert_eq!(adaptive_step_budget(1.0, 0.015), 1000 + 1000 * 67);
-        assert_eq!(adaptive_step_budget(1e9, 0.015), MAX_ADAPTIVE_STEPS);
-        assert_eq!(adaptive_step_budget(f64::NAN, 0.015), MAX_ADAPTIVE_STEPS);
-        // A call that needs more: the smallest tolerance with a 1 s
-        // max_step takes about 0.47 ms steps (32 per 15 ms, above), so 5 s
-        // need some 10 000 attempts against a budget of 6 000. The error
-        // names the remedy, and the fish is left as it was.
+        // 1 000 plus 1 000 per span of min(max_step, 15 ms).
+        assert_eq!(adaptive_step_budget(0.01, 0.015), Some(2000));
+        assert_eq!(adaptive_step_budget(1.0, 0.015), Some(1000 + 1000 * 67));
+        assert_eq!(adaptive_step_budget(1.0, 1.0), Some(1000 + 1000 * 67));
+        assert_eq!(adaptive_step_budget(0.01, 0.001), Some(1000 + 1000 * 10));
+        assert_eq!(adaptive_step_budget(149.0, 0.015), Some(1000 + 1000 * 9934));
+        assert_eq!(adaptive_step_budget(151.0, 0.015), None);
+        assert_eq!(adaptive_step_budget(f64::NAN, 0.015), None);
+        assert_eq!(adaptive_step_budget(f64::INFINITY, 0.015), None);
+        // A call beyond it is refused before any work: no evaluation, the
+        // fish as it was, and the message says what to do.
         let mut fish = Fish::new(Params {
-            tolerance: MIN_TOLERANCE,
-            max_step: 1.0,
+            tolerance: 1e-6,
             ..Params::DEFAULT
         })
         .unwrap();
         let before = fish.state().to_vec();
-        let err = fish.advance(&Inputs::DEFAULT, 5.0).unwrap_err();
+        let evaluations = fish.evaluations();
+        let err = fish.advance(&Inputs::DEFAULT, 1e5).unwrap_err();
         match err {
-            ModelError::TooManySteps { time, attempts } => {
-                assert_eq!(attempts, 6000);
-                assert!(time > 1.0 && time < 5.0, "{time}");
+            ModelError::StepTooLong { step, limit } => {
+                assert_eq!(step, 1e5);
+                assert!((limit - 9999.0 * 0.015).abs() < 1e-9, "{limit}");
             }
             ref other => panic!("{other:?}"),
         }
-        assert!(err.to_string().contains("lower max_step"), "{err}");
+        assert!(err.to_string().contains("split it"), "{err}");
+        assert_eq!(fish.evaluations(), evaluations);
         assert_eq!(fish.state(), &before[..]);
         assert_eq!(fish.time(), 0.0);
+        // A budget that runs out (the integrator's own test spends one)
+        // names the remedies.
+        let spent = ModelError::TooManySteps {
+            time: 1.5,
+            attempts: 2000,
+        };
+        assert!(spent.to_string().contains("raise the tolerance"), "{spent}");
     }
 
     #[test]
@@ -1735,8 +1781,17 @@ mod tests {
             ..Params::DEFAULT
         })
         .unwrap();
+        let evaluations = fish.evaluations();
         fish.advance(&inputs, 0.73).unwrap();
         let from_memo = fish.outputs().clone();
+        // Computed in that advance: the first stage (new inputs, so not from
+        // the memo of Fish::new's refresh) and 6 per attempted step; the
+        // refresh at its end none.
+        let (accepted, rejected) = fish.adaptive_steps();
+        assert_eq!(
+            fish.evaluations() - evaluations,
+            1 + 6 * (accepted + rejected)
+        );
         // The refresh was a memo hit: a marker planted in the workspace's
         // recorded forces shows up when the memo answers again...
         let mut marked = fish.clone();
