@@ -146,6 +146,35 @@ fn a_step_too_long_to_compute_is_discarded_at_once_and_changes_nothing() {
 }
 
 #[test]
+fn an_adaptive_step_too_long_for_its_budget_is_discarded_at_once_and_changes_nothing() {
+    // With the adaptive integrator the limit is 9 999 spans of
+    // min(max_step, 15 ms), 150 s at the defaults (fish::model::fish::
+    // adaptive_step_budget): beyond it fmi2DoStep is a discard before any
+    // work, naming the remedy. Before the limit, a 1e5 s step ran 134 s
+    // (docs/HARDENING.md, bug 4). A step within it goes on.
+    let f = Fmu::new();
+    assert_eq!(f.set_real(&[Var::Tolerance.vr()], &[1e-6]), OK);
+    f.init();
+    assert_eq!(f.step(0.0, 0.01), OK);
+    for h in [151.0, 1e5, 1e300] {
+        let before = f.state();
+        let start = std::time::Instant::now();
+        let st = f.step(0.01, h);
+        let after = f.state();
+        assert_eq!(st, DISCARD, "h = {h:e}");
+        assert!(
+            start.elapsed().as_secs_f64() < 1.0,
+            "h = {h:e} took {:?}",
+            start.elapsed()
+        );
+        assert!(f.logged("split it"), "{:?}", f.messages());
+        check_call("fmi2DoStep", Kind::Step, st, &before, &after);
+        assert_eq!(f.restore(&before.bytes), (OK, OK));
+    }
+    assert_eq!(f.step(0.01, 1.0), OK, "{:?}", f.messages());
+}
+
+#[test]
 fn far_start_times_step_without_hanging() {
     // At t = 1e15 s the ulp of t is 0.125 s, coarser than the 1 ms grid;
     // at 1e300 s, t + h == t for any short step. Both must return.
