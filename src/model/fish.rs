@@ -162,19 +162,30 @@ pub const BUDGET_SPAN: f64 = 0.015;
 /// margin of 15x over the stiffest of them.
 pub const ADAPTIVE_STEPS_PER_SPAN: u64 = 1000;
 
+/// The most spans one advance may cover with the adaptive integrator: as
+/// many as keep its budget within [`MAX_ADAPTIVE_STEPS`] (9 999).
+pub const MAX_ADAPTIVE_SPANS: u64 = (MAX_ADAPTIVE_STEPS - 1000) / ADAPTIVE_STEPS_PER_SPAN;
+
+/// The longest advance \[s\] the adaptive integrator takes in one call:
+/// [`MAX_ADAPTIVE_SPANS`] spans of `min(max_step, BUDGET_SPAN)` (150 s at
+/// the default max_step).
+pub fn adaptive_step_limit(max_step: f64) -> f64 {
+    MAX_ADAPTIVE_SPANS as f64 * max_step.min(BUDGET_SPAN)
+}
+
 /// The attempted steps one advance of `h` may take with the adaptive
 /// integrator: 1 000 plus [`ADAPTIVE_STEPS_PER_SPAN`] per span of
-/// `min(max_step, BUDGET_SPAN)` in `h`; `None` where that exceeds
-/// [`MAX_ADAPTIVE_STEPS`] (a call longer than 9 999 spans, 150 s at the
-/// default max_step), which is refused before any work: split it. The work
-/// of a call stays in proportion to its length, so a step size that
-/// collapses (a stiff or singular configuration) ends a 10 ms call within
-/// about 25 ms, and no call runs to the cap unless it asked for that much.
+/// `min(max_step, BUDGET_SPAN)` in `h`; `None` for a call longer than
+/// [`MAX_ADAPTIVE_SPANS`] spans ([`adaptive_step_limit`]), which is refused
+/// before any work: split it. The work of a call stays in proportion to its
+/// length, so a step size that collapses (a stiff or singular
+/// configuration) ends a 10 ms call within about 25 ms, and no call runs to
+/// the cap unless it asked for that much.
 pub fn adaptive_step_budget(h: f64, max_step: f64) -> Option<u64> {
     let spans = (h / max_step.min(BUDGET_SPAN)).ceil();
-    let budget = 1000.0 + ADAPTIVE_STEPS_PER_SPAN as f64 * spans;
     // NaN (from a NaN ratio) fails the comparison: refused.
-    (budget <= MAX_ADAPTIVE_STEPS as f64).then_some(budget as u64)
+    (spans <= MAX_ADAPTIVE_SPANS as f64)
+        .then(|| 1000 + ADAPTIVE_STEPS_PER_SPAN * spans.max(0.0) as u64)
 }
 
 impl std::fmt::Display for ModelError {
@@ -741,8 +752,7 @@ impl Fish {
             let Some(max_steps) = adaptive_step_budget(h, max_step) else {
                 return Err(ModelError::StepTooLong {
                     step: h,
-                    limit: (MAX_ADAPTIVE_STEPS / ADAPTIVE_STEPS_PER_SPAN - 1) as f64
-                        * max_step.min(BUDGET_SPAN),
+                    limit: adaptive_step_limit(max_step),
                 });
             };
             let tol = Tolerances {
