@@ -111,8 +111,29 @@ fn a_ten_second_step_equals_the_same_interval_in_short_steps() {
     }
 }
 
+/// A step of `h` from t = 0.01 s is a discard within a second, logs
+/// "split it" and changes nothing; the state saved before it brings the
+/// instance back (a discarded step leaves StepFailed).
+fn assert_discarded_at_once(f: &Fmu, h: f64) {
+    let before = f.state();
+    let start = std::time::Instant::now();
+    let st = f.step(0.01, h);
+    let after = f.state();
+    assert_eq!(st, DISCARD, "h = {h:e}");
+    assert!(
+        start.elapsed().as_secs_f64() < 1.0,
+        "h = {h:e} took {:?}",
+        start.elapsed()
+    );
+    assert!(f.logged("split it"), "{:?}", f.messages());
+    check_call("fmi2DoStep", Kind::Step, st, &before, &after);
+    assert_eq!(f.restore(&before.bytes), (OK, OK));
+}
+
 #[test]
 fn a_step_too_long_to_compute_is_discarded_at_once_and_changes_nothing() {
+    // Before this limit, such a step ran 1e15 internal steps and more: the
+    // importer hung. Now it is refused before any work.
     let f = Fmu::new();
     f.init();
     assert_eq!(f.step(0.0, 0.01), OK);
@@ -124,23 +145,7 @@ fn a_step_too_long_to_compute_is_discarded_at_once_and_changes_nothing() {
         1e300,
         f64::MAX,
     ] {
-        let before = f.state();
-        let start = std::time::Instant::now();
-        let st = f.step(0.01, h);
-        let after = f.state();
-        assert_eq!(st, DISCARD, "h = {h:e}");
-        // Before this limit, such a step ran 1e15 internal steps and more:
-        // the importer hung. Now it is refused before any work.
-        assert!(
-            start.elapsed().as_secs_f64() < 1.0,
-            "h = {h:e} took {:?}",
-            start.elapsed()
-        );
-        assert!(f.logged("split it"), "{:?}", f.messages());
-        check_call("fmi2DoStep", Kind::Step, st, &before, &after);
-        // A discarded step leaves StepFailed; the saved state brings the
-        // instance back (the state from before the step).
-        assert_eq!(f.restore(&before.bytes), (OK, OK));
+        assert_discarded_at_once(&f, h);
     }
     assert_eq!(f.step(0.01, 0.01), OK, "the instance goes on");
 }
@@ -149,7 +154,7 @@ fn a_step_too_long_to_compute_is_discarded_at_once_and_changes_nothing() {
 fn an_adaptive_step_too_long_for_its_budget_is_discarded_at_once_and_changes_nothing() {
     // With the adaptive integrator the limit is 9 999 spans of
     // min(max_step, 15 ms), 150 s at the defaults (fish::model::fish::
-    // adaptive_step_budget): beyond it fmi2DoStep is a discard before any
+    // adaptive_step_limit): beyond it fmi2DoStep is a discard before any
     // work, naming the remedy. Before the limit, a 1e5 s step ran 134 s
     // (docs/HARDENING.md, bug 4). A step within it goes on.
     let f = Fmu::new();
@@ -157,19 +162,7 @@ fn an_adaptive_step_too_long_for_its_budget_is_discarded_at_once_and_changes_not
     f.init();
     assert_eq!(f.step(0.0, 0.01), OK);
     for h in [151.0, 1e5, 1e300] {
-        let before = f.state();
-        let start = std::time::Instant::now();
-        let st = f.step(0.01, h);
-        let after = f.state();
-        assert_eq!(st, DISCARD, "h = {h:e}");
-        assert!(
-            start.elapsed().as_secs_f64() < 1.0,
-            "h = {h:e} took {:?}",
-            start.elapsed()
-        );
-        assert!(f.logged("split it"), "{:?}", f.messages());
-        check_call("fmi2DoStep", Kind::Step, st, &before, &after);
-        assert_eq!(f.restore(&before.bytes), (OK, OK));
+        assert_discarded_at_once(&f, h);
     }
     assert_eq!(f.step(0.01, 1.0), OK, "{:?}", f.messages());
 }
