@@ -4,39 +4,65 @@
 //! statuses, and the model's FMU state as bytes.
 
 use crate::model::command::CommandHold;
+use crate::model::tail::Link;
 use crate::model::{Fish, Inputs, ModelError, Params};
-use crate::table::{MODEL_INFO, Var};
+use crate::table::{TailTable, links2};
 use fmi_layer::model_exchange::{ModelExchange, ModelExchangeHooks, states};
 use fmi_layer::slave::{Slave, StepError, Values};
 use fmi_layer::variables::ModelInfo;
+use std::marker::PhantomData;
 
-/// fish.fmu's model behind the FMI layer: a [`Fish`] with two tail links.
+/// A fish behind the FMI layer: a [`Fish`] whose tail and variables are
+/// those of the table `T` (one of [`crate::table`]'s `links<n>::Table`).
 #[derive(Debug, Clone)]
-pub struct FishSlave {
+pub struct FishSlaveOf<T: TailTable> {
     fish: Fish,
+    table: PhantomData<T>,
+}
+
+/// fish.fmu's model: the fish with two tail links.
+pub type FishSlave = FishSlaveOf<links2::Table>;
+
+/// The cdylib's model: fish.fmu's, or the fish with the number of links
+/// `FISH_TAIL_LINKS` named when it was built (build.rs; the packager's
+/// `--links`).
+#[cfg(feature = "fmi-exports")]
+pub(crate) mod exported {
+    include!(concat!(env!("OUT_DIR"), "/exported.rs"));
 }
 
 /// The model's parameters from the FMU's parameter values (the fields the
-/// table binds; the rest keep [`Params::DEFAULT`]).
-pub fn params_from(values: &Values) -> Params {
-    let mut params = Params::DEFAULT;
-    Var::read_parameters(values, &mut params);
-    params
+/// table binds; the rest keep [`Params::DEFAULT`]) and its tail.
+pub fn model_from<T: TailTable>(values: &Values) -> (Params, Vec<Link>) {
+    T::model_from(values)
 }
 
 /// The inputs at the communication point and their rates (the input
 /// derivatives, fmi2SetRealInputDerivatives).
-fn inputs_from(values: &Values) -> (Inputs, Inputs) {
+fn inputs_from<T: TailTable>(values: &Values) -> (Inputs, Inputs) {
     let (mut inputs, mut rates) = (Inputs::DEFAULT, Inputs::CONSTANT);
-    Var::read_inputs(values, &mut inputs);
-    Var::read_input_derivatives(values, &mut rates);
+    T::read_inputs(values, &mut inputs);
+    T::read_input_derivatives(values, &mut rates);
     (inputs, rates)
 }
 
-impl FishSlave {
+/// The fish that the parameter values describe.
+fn fish_from<T: TailTable>(values: &Values) -> Result<Fish, String> {
+    let (params, links) = T::model_from(values);
+    Fish::with_links(params, &links).map_err(|e| e.to_string())
+}
+
+impl<T: TailTable> FishSlaveOf<T> {
     /// The model inside (for tests and tools that want more than the outputs).
     pub fn fish(&self) -> &Fish {
         &self.fish
+    }
+
+    fn new(fish: Fish) -> Self {
+        FishSlaveOf {
+            fish,
+            table: PhantomData,
+        }
     }
 }
 
@@ -61,8 +87,8 @@ fn step_error(e: ModelError) -> StepError {
 /// ideal servos (the outputs give the references, the states follow them
 /// to the integrator's tolerance) and the body velocities of a clamped
 /// head (the outputs give zero, the states stay where they were set).
-fn write_states(y: &[f64], values: &mut Values) {
-    for ((_, state), &v) in states(&MODEL_INFO).zip(y) {
+fn write_states<T: TailTable>(y: &[f64], values: &mut Values) {
+    for ((_, state), &v) in states(T::info()).zip(y) {
         values.set_real(state, v);
     }
 }
@@ -74,19 +100,18 @@ fn write_states(y: &[f64], values: &mut Values) {
 /// held command.
 const SERIAL_VERSION: u32 = 2;
 
-impl Slave for FishSlave {
+impl<T: TailTable> Slave for FishSlaveOf<T> {
     fn info() -> &'static ModelInfo {
-        &MODEL_INFO
+        T::info()
     }
 
     const MODEL_EXCHANGE: Option<ModelExchangeHooks<Self>> = Some(ModelExchangeHooks::of());
 
     fn initialize(values: &mut Values, start_time: f64) -> Result<Self, String> {
-        let params = params_from(values);
-        let mut fish = Fish::new(params).map_err(|e| e.to_string())?;
+        let mut fish = fish_from::<T>(values)?;
         fish.set_time(start_time);
-        let (inputs, _) = inputs_from(values);
-        if params.ideal_servo {
+        let (inputs, _) = inputs_from::<T>(values);
+        if fish.params().ideal_servo {
             // The joint states start on the references (the dynamics and
             // the outputs use the references and ignore the joint states
             // with ideal servos, so nothing else changes; a Model Exchange
@@ -96,18 +121,18 @@ impl Slave for FishSlave {
             fish.refresh_outputs(&inputs)
         }
         .map_err(|e| e.to_string())?;
-        Var::write_outputs(fish.outputs(), values);
-        Ok(FishSlave { fish })
+        T::write_outputs(fish.outputs(), values);
+        Ok(Self::new(fish))
     }
 
     fn do_step(&mut self, values: &mut Values, _t: f64, h: f64) -> Result<(), StepError> {
         // A step too long for one advance is the model's refusal
         // (ModelError::StepTooLong, before any work): a discard.
-        let (inputs, rates) = inputs_from(values);
+        let (inputs, rates) = inputs_from::<T>(values);
         self.fish
             .advance_interpolated(&inputs, &rates, h)
             .map_err(step_error)?;
-        Var::write_outputs(self.fish.outputs(), values);
+        T::write_outputs(self.fish.outputs(), values);
         Ok(())
     }
 
@@ -143,7 +168,7 @@ impl Slave for FishSlave {
         let time = f64::from_le_bytes(reader.take()?);
         let grid_origin = f64::from_le_bytes(reader.take()?);
         let len = u64::from_le_bytes(reader.take()?);
-        let mut fish = Fish::new(params_from(values)).map_err(|e| e.to_string())?;
+        let mut fish = fish_from::<T>(values)?;
         if len != fish.state().len() as u64 {
             return Err(format!(
                 "fish state of {len} values, expected {}",
@@ -177,9 +202,9 @@ impl Slave for FishSlave {
         }
         fish.restore_clock(time, grid_origin);
         fish.restore_command(hold).map_err(|e| e.to_string())?;
-        let (inputs, _) = inputs_from(values);
+        let (inputs, _) = inputs_from::<T>(values);
         fish.set_state(&y, &inputs).map_err(|e| e.to_string())?;
-        Ok(FishSlave { fish })
+        Ok(Self::new(fish))
     }
 }
 
@@ -203,7 +228,7 @@ fn check_model_exchange(fish: &Fish) -> Result<(), StepError> {
     Ok(())
 }
 
-impl ModelExchange for FishSlave {
+impl<T: TailTable> ModelExchange for FishSlaveOf<T> {
     fn continuous_states(&self, x: &mut [f64]) {
         x.copy_from_slice(self.fish.state());
     }
@@ -214,18 +239,18 @@ impl ModelExchange for FishSlave {
 
     fn derivatives(&mut self, values: &Values, t: f64, dx: &mut [f64]) -> Result<(), StepError> {
         check_model_exchange(&self.fish)?;
-        let (inputs, _) = inputs_from(values);
+        let (inputs, _) = inputs_from::<T>(values);
         self.fish.set_current_time(t);
         self.fish.derivative(&inputs, dx).map_err(step_error)
     }
 
     fn outputs(&mut self, values: &mut Values, t: f64) -> Result<(), StepError> {
         check_model_exchange(&self.fish)?;
-        let (inputs, _) = inputs_from(values);
+        let (inputs, _) = inputs_from::<T>(values);
         self.fish.set_current_time(t);
         self.fish.evaluate(&inputs).map_err(step_error)?;
-        Var::write_outputs(self.fish.outputs(), values);
-        write_states(self.fish.state(), values);
+        T::write_outputs(self.fish.outputs(), values);
+        write_states::<T>(self.fish.state(), values);
         Ok(())
     }
 }
@@ -249,6 +274,7 @@ impl Reader<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::table::{MODEL_INFO, Var};
     use fmi_layer::variables::{Causality, VarType};
 
     #[test]
@@ -258,7 +284,12 @@ mod tests {
         // no two change it alike: none is bound to nothing, none to
         // another's field.
         let start = Values::at_start(&MODEL_INFO);
-        let given = |values: &Values| (params_from(values), inputs_from(values));
+        let given = |values: &Values| {
+            (
+                model_from::<links2::Table>(values),
+                inputs_from::<links2::Table>(values),
+            )
+        };
         let mut seen = vec![given(&start)];
         for &var in Var::ALL {
             let (vr, v) = (var.vr(), var.variable());
@@ -303,7 +334,7 @@ mod tests {
             ..Params::DEFAULT
         })
         .expect("valid");
-        let (inputs, _) = inputs_from(&values);
+        let (inputs, _) = inputs_from::<links2::Table>(&values);
         swimmer.advance(&inputs, 0.7).expect("swims");
         let mut y = swimmer.state().to_vec();
         y[3] += 0.05;
@@ -372,7 +403,7 @@ mod tests {
         let mut cs = FishSlave::initialize(&mut cs_values, 0.0).expect("valid");
         cs.do_step(&mut cs_values, 0.0, 0.05).expect("steps");
         let (mut me, _, _) = me_fish(false, false);
-        let (inputs, _) = inputs_from(&cs_values);
+        let (inputs, _) = inputs_from::<links2::Table>(&cs_values);
         me.fish.set_state_unchecked(cs.fish.state());
         let mut dy = vec![0.0; y.len()];
         me.fish.derivative(&inputs, &mut dy).expect("evaluates");
@@ -563,8 +594,12 @@ mod tests {
     #[test]
     fn start_values_are_the_models_defaults() {
         let values = Values::at_start(&MODEL_INFO);
-        assert_eq!(params_from(&values), Params::DEFAULT);
-        let (inputs, rates) = inputs_from(&values);
+        let p = Params::DEFAULT;
+        assert_eq!(
+            model_from::<links2::Table>(&values),
+            (p, Link::two_link_tail(&p).to_vec())
+        );
+        let (inputs, rates) = inputs_from::<links2::Table>(&values);
         assert_eq!(inputs, Inputs::DEFAULT);
         assert_eq!(rates, Inputs::CONSTANT);
     }

@@ -24,6 +24,7 @@ mod common;
 
 use common::{DEBUG, PER_CYCLE, fish};
 use fish::model::{Fish, Inputs, Params};
+use fish::table::Setup;
 
 /// Integrates P_shaft - P_drag - P_shed over `duration` by the composite
 /// Simpson rule on steps of `dt` (an even number of them) and compares it
@@ -59,12 +60,12 @@ fn energy_change_and_work(
 /// With `on_reference` the fish starts at rest with its tail on the
 /// reference (`Fish::place_tail_on_reference`), otherwise with the joints
 /// at zero.
-fn check_energy_rate(params: Params, tbf: f64, sample_dt: f64, tol: f64, on_reference: bool) {
+fn check_energy_rate(mut f: Fish, tbf: f64, sample_dt: f64, tol: f64, on_reference: bool) {
     let inputs = Inputs {
         tbf,
         ..Inputs::DEFAULT
     };
-    let mut f = fish(params);
+    let params = *f.params();
     if on_reference {
         f.place_tail_on_reference(&inputs).expect("valid");
     }
@@ -116,8 +117,34 @@ fn energy_rate_equals_shaft_minus_drag_minus_shed_power() {
             internal_step: dt,
             ..Params::DEFAULT
         };
-        check_energy_rate(params, 1.0, dt, 1e-6, !ideal_servo);
+        check_energy_rate(fish(params), 1.0, dt, 1e-6, !ideal_servo);
     }
+}
+
+#[test]
+fn energy_rate_identity_holds_for_tails_of_one_three_and_four_links() {
+    // The same identity and bound as for two links, for the tails of the
+    // archives fish1links, fish3links and fish4links (their default links,
+    // `Setup::DEFAULT`, as the FMU builds them): Kane's equations and the
+    // powers are written for any n, so the balance must close alike. The
+    // servo model at 0.25 ms steps and samples on the reference, ideal
+    // servos at 1 ms (see the two-link test for why).
+    fn check<const N: usize>() {
+        let links = Setup::<N>::DEFAULT.links();
+        for (ideal_servo, dt) in [(false, 2.5e-4), (true, 1e-3)] {
+            let params = Params {
+                ideal_servo,
+                internal_step: dt,
+                ..Params::DEFAULT
+            };
+            let f = Fish::with_links(params, &links).expect("valid tail");
+            assert_eq!(f.links(), N);
+            check_energy_rate(f, 1.0, dt, 1e-6, !ideal_servo);
+        }
+    }
+    check::<1>();
+    check::<3>();
+    check::<4>();
 }
 
 #[test]
@@ -140,7 +167,7 @@ fn energy_rate_identity_holds_with_a_saturating_servo() {
         internal_step: 5e-5,
         ..Params::DEFAULT
     };
-    check_energy_rate(params, 2.0, 5e-5, 1e-6, false);
+    check_energy_rate(fish(params), 2.0, 5e-5, 1e-6, false);
 }
 
 /// Mean powers over `cycles` whole cycles after `settle` seconds:

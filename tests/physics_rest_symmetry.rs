@@ -14,7 +14,9 @@
 mod common;
 
 use common::{PITCH, ROLL, X, Y, YAW, Z, fish, max_abs, model_time, phase_index, sample};
+use fish::model::tail::Link;
 use fish::model::{Fish, Inputs, Params};
+use fish::table::Setup;
 use std::f64::consts::PI;
 
 #[test]
@@ -156,12 +158,13 @@ fn default_cg_offset_keeps_roll_and_pitch_small() {
 /// every 0.01 s; returns the two sample series.
 fn mirrored_pair(
     params: Params,
+    links: &[Link],
     on_reference: bool,
     duration: f64,
 ) -> (Vec<fish::model::Outputs>, Vec<fish::model::Outputs>) {
     let inputs = Inputs::DEFAULT;
-    let mut a = fish(params);
-    let mut b = fish(params);
+    let mut a = Fish::with_links(params, links).expect("valid tail");
+    let mut b = a.clone();
     let n = b.links();
     let mut y = b.state().to_vec();
     y[phase_index(n)] = PI;
@@ -200,7 +203,8 @@ fn phase_shift_of_pi_mirrors_the_motion_from_rest() {
     // fish is a solution, and the ODE's solution is unique. The two runs
     // differ only by rounding (sin(s - pi) vs -sin(s)), amplified by the
     // dynamics over 10 s (2 s in debug); 1e-9 absolute (m, rad, N, N m).
-    let (a, b) = mirrored_pair(Params::DEFAULT, false, model_time(10.0, 2.0));
+    let p = Params::DEFAULT;
+    let (a, b) = mirrored_pair(p, &Link::two_link_tail(&p), false, model_time(10.0, 2.0));
     let (odd, even) = mirror_errors(&a, &b);
     let last = a.last().expect("samples");
     eprintln!(
@@ -224,7 +228,12 @@ fn phase_shift_of_pi_mirrors_the_motion_with_ideal_servos_on_reference() {
         ideal_servo: true,
         ..Params::DEFAULT
     };
-    let (a, b) = mirrored_pair(params, true, model_time(10.0, 2.0));
+    let (a, b) = mirrored_pair(
+        params,
+        &Link::two_link_tail(&params),
+        true,
+        model_time(10.0, 2.0),
+    );
     let (odd, even) = mirror_errors(&a, &b);
     // The runs must not be trivially symmetric: y, yaw and side force of
     // one run are far from zero at some time.
@@ -235,4 +244,32 @@ fn phase_shift_of_pi_mirrors_the_motion_with_ideal_servos_on_reference() {
     );
     assert!(y_amp > 1e-3 && side_amp > 0.1);
     assert!(odd < 1e-9 && even < 1e-9, "odd {odd:e}, even {even:e}");
+}
+
+#[test]
+fn phase_shift_of_pi_mirrors_the_motion_for_tails_of_one_three_and_four_links() {
+    // The same mirror, bound and argument for the tails of the archives
+    // fish1links, fish3links and fish4links (their default links, as the
+    // FMU builds them), free swimming from rest with the servo model.
+    fn check<const N: usize>() {
+        let links = Setup::<N>::DEFAULT.links();
+        let (a, b) = mirrored_pair(Params::DEFAULT, &links, false, model_time(10.0, 2.0));
+        let (odd, even) = mirror_errors(&a, &b);
+        let y_amp = max_abs(a.iter().map(|o| o.eta[Y]));
+        let side_amp = max_abs(a.iter().map(|o| o.side_force()));
+        eprintln!(
+            "{N} links: odd error {odd:.2e}, even error {even:.2e}; max |y| {y_amp:.3e}, max |side| {side_amp:.3}"
+        );
+        assert!(
+            y_amp > 1e-4 && side_amp > 0.05,
+            "{N} links: y {y_amp}, side {side_amp}"
+        );
+        assert!(
+            odd < 1e-9 && even < 1e-9,
+            "{N} links: odd {odd:e}, even {even:e}"
+        );
+    }
+    check::<1>();
+    check::<3>();
+    check::<4>();
 }

@@ -18,6 +18,7 @@ use std::process::{Command, Stdio};
 
 use cargo_metadata::Message;
 
+use crate::ModelPackage;
 use crate::platforms::{Linker, Platform, Requirement, Toolchain, requirements};
 
 /// Where the tools are: the running cargo, the folders searched for
@@ -181,17 +182,18 @@ fn command(
     Ok(cmd)
 }
 
-/// Builds `package`'s cdylib `lib_name` for `platform` and returns the path
-/// of the library cargo reports.
+/// Builds `model`'s cdylib for `platform` (with the model's build
+/// environment) and returns the path of the library cargo reports.
 pub fn build(
     tools: &Tools,
     root: &Path,
     target_dir: &Path,
     platform: &Platform,
-    package: &str,
-    lib_name: &str,
+    model: &ModelPackage,
 ) -> Result<PathBuf, String> {
+    let (package, lib_name) = (model.package, model.lib_name);
     let mut cmd = command(tools, root, target_dir, platform, package)?;
+    cmd.envs(model.build_env.iter().copied());
     eprintln!(
         "building {package} for {} ({})",
         platform.folder,

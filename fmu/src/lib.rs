@@ -61,11 +61,18 @@ pub fn exported_functions<S: Slave>() -> Vec<&'static str> {
 pub struct ModelPackage {
     /// The cargo package that builds the cdylib (`fish-fmu`).
     pub package: &'static str,
-    /// The cdylib's library name, which must be the modelIdentifier.
+    /// The cdylib's library name (the archive names the library after the
+    /// modelIdentifier, which may differ: `fish3links.so` is `libfish.so`
+    /// built for three links).
     pub lib_name: &'static str,
     /// The package's folder, relative to the workspace root, holding the
-    /// committed `modelDescription.xml`.
-    pub dir: &'static str,
+    /// committed `modelDescription.xml`, which must be the one generated;
+    /// `None` for a model whose XML is generated only (the fish with n
+    /// tail links).
+    pub dir: Option<&'static str>,
+    /// Environment variables of the cdylib's build: what selects the model
+    /// the library exports (`FISH_TAIL_LINKS`).
+    pub build_env: &'static [(&'static str, &'static str)],
     /// The command that regenerates the committed XML (named when it drifted).
     pub regenerate_xml: &'static str,
     /// The documentation template (`{{key}}` placeholders, [`docs::render`]).
@@ -154,7 +161,7 @@ pub struct Options {
 
 /// Parses `[--platforms a,b,...]`; every platform by default.
 pub fn parse_args(args: &[String]) -> Result<Options, String> {
-    let usage = "usage: cargo run --release -p fmu [--bin MODEL] -- [--platforms linux64,win64,aarch64-linux]";
+    let usage = "usage: cargo run --release -p fmu [--bin MODEL] -- [--links 1..8 (the fish only)] [--platforms linux64,win64,aarch64-linux]";
     let mut platforms: Vec<&'static Platform> = PLATFORMS.iter().collect();
     let mut it = args.iter();
     while let Some(arg) = it.next() {
@@ -189,12 +196,6 @@ pub fn parse_args(args: &[String]) -> Result<Options, String> {
 pub fn package<S: Slave>(model: &ModelPackage, options: &Options) -> Result<PathBuf, String> {
     let info = S::info();
     let id = info.model_identifier;
-    if model.lib_name != id {
-        return Err(format!(
-            "the cdylib is {} but the modelIdentifier is {id}: the binary must be named after it",
-            model.lib_name
-        ));
-    }
 
     // Where everything is: the workspace root and the target directory as
     // cargo sees them (CARGO_TARGET_DIR and config included).
@@ -218,16 +219,18 @@ pub fn package<S: Slave>(model: &ModelPackage, options: &Options) -> Result<Path
         ));
     }
     let xml = model_description_xml_of::<S>();
-    let committed_path = root.join(model.dir).join("modelDescription.xml");
-    let committed = std::fs::read_to_string(&committed_path)
-        .map_err(|e| format!("reading {}: {e}", committed_path.display()))?;
-    if committed != xml {
-        return Err(format!(
-            "{} is not the one generated from the variable table.\n\
-             Regenerate and commit it:\n  {}",
-            committed_path.display(),
-            model.regenerate_xml
-        ));
+    if let Some(dir) = model.dir {
+        let committed_path = root.join(dir).join("modelDescription.xml");
+        let committed = std::fs::read_to_string(&committed_path)
+            .map_err(|e| format!("reading {}: {e}", committed_path.display()))?;
+        if committed != xml {
+            return Err(format!(
+                "{} is not the one generated from the variable table.\n\
+                 Regenerate and commit it:\n  {}",
+                committed_path.display(),
+                model.regenerate_xml
+            ));
+        }
     }
 
     // 2. The reference result.
@@ -271,7 +274,7 @@ pub fn package<S: Slave>(model: &ModelPackage, options: &Options) -> Result<Path
     // 4. The libraries, checked.
     let mut libraries = Vec::new();
     for p in &options.platforms {
-        let path = cdylib::build(&tools, &root, &target_dir, p, model.package, model.lib_name)?;
+        let path = cdylib::build(&tools, &root, &target_dir, p, model)?;
         let data = std::fs::read(&path).map_err(|e| format!("reading {}: {e}", path.display()))?;
         let problems = binary::problems(p, &exported_functions::<S>(), &data);
         if !problems.is_empty() {
@@ -326,7 +329,13 @@ pub fn package<S: Slave>(model: &ModelPackage, options: &Options) -> Result<Path
 /// or the error on standard error with a failing exit code.
 pub fn main<S: Slave>(model: &ModelPackage) -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let run = parse_args(&args).and_then(|options| package::<S>(model, &options));
+    report(parse_args(&args).and_then(|options| package::<S>(model, &options)))
+}
+
+/// Prints a packaging's outcome as [`main`] does: the archive's path as
+/// the last line of standard output, or the error on standard error with a
+/// failing exit code.
+pub fn report(run: Result<PathBuf, String>) -> ExitCode {
     match run {
         Ok(path) => {
             println!("{}", path.display());

@@ -14,10 +14,15 @@ import numpy as np
 
 
 def body_length(params: dict) -> float:
-    """Body length L = head_length + link1_length + link2_length [m]
-    (0.44 + 0.15 + 0.15 = 0.74 m with the FMU's defaults, the seed paper's
-    74 cm robot)."""
-    return params["head_length"] + params["link1_length"] + params["link2_length"]
+    """Body length L = head_length + the length of every tail link
+    (``link1_length``, ``link2_length``, ... as many as the FMU has) [m]
+    (0.44 + 0.15 + 0.15 = 0.74 m with fish.fmu's defaults, the seed paper's
+    74 cm robot; 0.44 + 0.30 m with every fish<n>links.fmu's)."""
+    links = [v for k, v in params.items()
+             if k.startswith("link") and k.endswith("_length") and k[4:-7].isdigit()]
+    if not links:
+        raise KeyError("no link<j>_length among the parameters")
+    return params["head_length"] + sum(links)
 
 
 def cycle_window(t_end: float, tbf: float, n_cycles: int, t_start: float = 0.0):

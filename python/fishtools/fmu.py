@@ -47,20 +47,33 @@ def resolve_fmu(path: str | os.PathLike | None = None) -> Path:
     return path
 
 
-def build_fmu(quiet: bool = True, model: str = "fish") -> Path:
+def build_fmu(
+    quiet: bool = True,
+    model: str = "fish",
+    links: int | None = None,
+    platforms: list[str] | None = None,
+) -> Path:
     """Builds fish.fmu (or, with ``model="controller"``, controller.fmu)
     with the packager and returns its path.
 
     Runs ``cargo run --release -p fmu --bin <model>`` at the repository
     root (the same target directory rules as cargo: ``CARGO_TARGET_DIR``
     holds); the packager prints the archive's path on its last line of
-    output.
+    output. ``links`` builds the fish with that many tail links instead
+    (``fish<n>links.fmu``, ``--links``); ``platforms`` limits the archive
+    to those platforms (``--platforms``, every platform by default).
     """
     if model not in ("fish", "controller"):
         raise ValueError(f"the packager builds fish or controller, not {model!r}")
-    cmd = ["cargo", "run", "--release", "-p", "fmu", "--bin", model]
+    if links is not None and model != "fish":
+        raise ValueError("only the fish has a number of tail links")
+    cmd = ["cargo", "run", "--release", "-p", "fmu", "--bin", model, "--"]
     if quiet:
         cmd.insert(3, "-q")
+    if links is not None:
+        cmd += ["--links", str(links)]
+    if platforms:
+        cmd += ["--platforms", ",".join(platforms)]
     out = subprocess.run(
         cmd, cwd=REPO_ROOT, check=True, stdout=subprocess.PIPE, text=True
     )

@@ -42,7 +42,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .analysis import excursion_across_path
+from .analysis import body_length, excursion_across_path
 from .fmu import REPO_ROOT, FishFMU, fmu_from_bytes, resolve_fmu
 
 #: The default grid: TBF 0.1 to 2.8 Hz in 0.1 Hz steps (the paper's range)
@@ -387,7 +387,8 @@ def main(argv=None) -> int:
     elapsed = time.perf_counter() - t0
 
     with FishFMU(fmu) as fish:
-        length = sum(fish.start_value(n) for n in ("head_length", "link1_length", "link2_length"))
+        length = body_length({name: fish.start_value(name) for name in fish.variables
+                              if name == "head_length" or name.startswith("link")})
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     write_csv(rows, out / "sweep.csv", length)

@@ -14,7 +14,8 @@ use fmu::ModelPackage;
 pub const CONTROLLER: ModelPackage = ModelPackage {
     package: "controller",
     lib_name: "controller",
-    dir: "examples/controller",
+    dir: Some("examples/controller"),
+    build_env: &[],
     regenerate_xml: "UPDATE_MODEL_DESCRIPTION=1 cargo test --release -p controller",
     doc_template: include_str!("../../../examples/controller/documentation/index.html"),
     docs_dir: "examples/controller/documentation",

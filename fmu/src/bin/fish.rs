@@ -1,11 +1,13 @@
 //! Packages fish.fmu: `cargo run --release -p fmu [-- --platforms ...]`
 //! writes `<target dir>/fmu/fish.fmu` by the packager's one road
-//! ([`fmu::package`]).
+//! ([`fmu::package`]). With `--links n` (1 to 8) it packages the fish with
+//! n tail links instead, `fish<n>links.fmu` (`--links 2` is fish.fmu).
 
 use std::process::ExitCode;
 
-use fish::slave::FishSlave;
-use fmu::ModelPackage;
+use fish::slave::{FishSlave, FishSlaveOf};
+use fish::table;
+use fmu::{ModelPackage, Options};
 
 /// fish.fmu: the root package's cdylib `libfish`, its generated XML at the
 /// repository root, the documentation template and files of
@@ -18,15 +20,74 @@ use fmu::ModelPackage;
 pub const FISH: ModelPackage = ModelPackage {
     package: "fish-fmu",
     lib_name: "fish",
-    dir: ".",
+    dir: Some("."),
+    build_env: &[("FISH_TAIL_LINKS", "2")],
     regenerate_xml: "UPDATE_MODEL_DESCRIPTION=1 cargo test --release --test model_description",
     doc_template: include_str!("../../documentation/index.html"),
     docs_dir: "fmu/documentation",
     record_every: 4,
 };
 
+/// The fish with another number of tail links: fish.fmu's package, built
+/// with `FISH_TAIL_LINKS` = n, whose XML is generated only (the committed
+/// one is fish.fmu's).
+const fn with_links(build_env: &'static [(&'static str, &'static str)]) -> ModelPackage {
+    ModelPackage {
+        dir: None,
+        build_env,
+        ..FISH
+    }
+}
+
+/// Packages the fish with `links` tail links.
+fn package(links: usize, options: &Options) -> Result<std::path::PathBuf, String> {
+    macro_rules! by_links {
+        ($($n:literal => $module:ident),*) => {
+            match links {
+                2 => fmu::package::<FishSlave>(&FISH, options),
+                $($n => fmu::package::<FishSlaveOf<table::$module::Table>>(
+                    &with_links(&[("FISH_TAIL_LINKS", stringify!($n))]),
+                    options,
+                ),)*
+                n => Err(format!("--links {n}: the packager builds fish with 1 to 8 tail links")),
+            }
+        };
+    }
+    by_links!(1 => links1, 3 => links3, 4 => links4, 5 => links5, 6 => links6, 7 => links7, 8 => links8)
+}
+
+/// Takes `--links n` (or `--links=n`) out of the arguments: the number of
+/// tail links (2 when absent) and the arguments left for
+/// [`fmu::parse_args`].
+fn links_arg(args: &[String]) -> Result<(usize, Vec<String>), String> {
+    let mut links = 2;
+    let mut rest = Vec::new();
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        let value = match arg.as_str() {
+            "--links" => it
+                .next()
+                .ok_or("--links needs a number of tail links, 1 to 8")?,
+            other => match other.strip_prefix("--links=") {
+                Some(v) => v,
+                None => {
+                    rest.push(arg.clone());
+                    continue;
+                }
+            },
+        };
+        links = value
+            .parse()
+            .map_err(|_| format!("--links {value:?}: a number of tail links, 1 to 8"))?;
+    }
+    Ok((links, rest))
+}
+
 fn main() -> ExitCode {
-    fmu::main::<FishSlave>(&FISH)
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    fmu::report(links_arg(&args).and_then(|(links, rest)| {
+        fmu::parse_args(&rest).and_then(|options| package(links, &options))
+    }))
 }
 
 #[cfg(test)]
