@@ -95,7 +95,7 @@ def grid(tbfs, wavelengths, voltages=(6.0,), params: dict | None = None) -> list
 def steady_speed(fish: FishFMU, point: Point, settings: Settings = Settings()) -> dict:
     """Runs ``point`` from Reset until its speed settles; returns the row
     of the CSV as a dict (speed [m/s], tail amplitude [m], electrical
-    power [W] over the last window, and how the run ended)."""
+    and shaft power [W] over the last window, and how the run ended)."""
     if not (point.tbf > 0.0):
         raise ValueError(f"tbf = {point.tbf} Hz: a steady speed needs tail beats")
     period = 1.0 / point.tbf
@@ -107,21 +107,23 @@ def steady_speed(fish: FishFMU, point: Point, settings: Settings = Settings()) -
     if settings.integrator_tolerance > 0.0:
         values["tolerance"] = settings.integrator_tolerance
     fish.start(values)
-    names = ["x", "y", "tail_tip_lateral", "electrical_power", "tail_tip_x", "tail_tip_y"]
+    names = ["x", "y", "tail_tip_lateral", "electrical_power", "tail_tip_x", "tail_tip_y",
+             "shaft_power"]
     speeds: list[float] = []
     pos = fish.get(["x", "y"])
     k = 0  # cycles done; times are k * period, never accumulated
     converged, remaining = False, math.inf
     while True:
-        lateral, power, tip_earth = [], [], []
+        lateral, power, tip_earth, shaft = [], [], [], []
         for _ in range(cycles):
             t0 = k * period
             for j in range(n_steps):
                 fish.time = t0 + j * h
                 fish.step(h)
-                x, y, tip, p, tx, ty = fish.get(names)
+                x, y, tip, p, tx, ty, ps = fish.get(names)
                 lateral.append(tip)
                 power.append(p)
+                shaft.append(ps)
                 tip_earth.append((tx, ty))
             k += 1
         fish.time = k * period
@@ -161,6 +163,7 @@ def steady_speed(fish: FishFMU, point: Point, settings: Settings = Settings()) -
         tail_amplitude_earth=amplitude_earth,
         strouhal=point.tbf * amplitude_earth / speed if speed > 0 else float("nan"),
         electrical_power=float(np.mean(power)),
+        shaft_power=float(np.mean(shaft)),
     )
     return row
 

@@ -182,12 +182,13 @@ def test_the_ideal_servo_stride_converges_as_links_are_added(archives):
     # wave's. The chords leave the curve by O((L/n)^2), which dominates at
     # small n (the last chord's slope misses the wave's tangent at the
     # trailing edge by O(L/n), a term with a small coefficient that takes
-    # over past n = 8; examples/tail_links.rs to n = 32: the stride tends
-    # to 0.1525 m, docs/MODEL.md section 14). Checked on fish1links,
-    # fish.fmu (its links' masses made equal like the others'), fish3links
-    # and fish4links: the stride grows with n, each gain is at most half
-    # the one before, and the order of convergence observed on n = 2, 3, 4
-    # is that of the chord error, 2 (1.5 to 2.5).
+    # over past n = 12; examples/tail_links.rs to n = 32: the stride tends
+    # to 0.1525 m, docs/MODEL.md section 13, "The number of tail links").
+    # Checked on fish1links, fish.fmu (its links' masses made equal like
+    # the others'), fish3links and fish4links: the stride grows with n,
+    # each gain is at most half the one before, and the order of
+    # convergence observed on n = 2, 3, 4 is that of the chord error, 2
+    # (1.5 to 2.5; 1.76 measured).
     strides = {}
     for n in (1, 2, 3, 4):
         params = {"ideal_servo": 1.0}
@@ -203,3 +204,26 @@ def test_the_ideal_servo_stride_converges_as_links_are_added(archives):
     assert gains[1] < 0.5 * gains[0] and gains[2] < 0.5 * gains[1], gains
     q = observed_order(2, 3, 4, strides)
     assert 1.5 < q < 2.5, (q, strides)
+
+
+@pytest.mark.parametrize("n", LINKS)
+def test_the_animation_draws_every_link_of_the_archive(archives, n, tmp_path):
+    # fishtools.animate reads the joints and links from the archive's
+    # table: n links drawn, the drawn trailing edge (from the n joint
+    # angles and link lengths alone) the FMU's tail_tip_lateral to
+    # rounding, and the files with their frames (1 s at 5 frames per
+    # second, both ends included: 6).
+    from PIL import Image
+
+    from fishtools import animate
+
+    swim = animate.simulate(archives[n], stop_time=3.0)
+    assert swim.n_links == n and swim.tail_n.shape[1] == n + 1
+    assert np.abs(swim.tail_b[:, -1, 1] - swim.tail_tip_lateral).max() < 1e-12
+    assert np.ptp(swim.tail_tip_lateral[swim.t > 2.0]) > 0.03
+    written = animate.write_all(swim, tmp_path, duration=1.0, fps=5.0)
+    assert tmp_path / "swim.gif" in written and tmp_path / "cycle.png" in written
+    with Image.open(tmp_path / "swim.gif") as im:
+        assert im.n_frames == 6
+    with Image.open(tmp_path / "cycle.png") as im:
+        assert im.format == "PNG"
