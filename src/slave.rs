@@ -240,15 +240,13 @@ impl<T: TailTable> ModelExchange for FishSlaveOf<T> {
     fn derivatives(&mut self, values: &Values, t: f64, dx: &mut [f64]) -> Result<(), StepError> {
         check_model_exchange(&self.fish)?;
         let (inputs, _) = inputs_from::<T>(values);
-        self.fish.set_current_time(t);
-        self.fish.derivative(&inputs, dx).map_err(step_error)
+        at_time(&mut self.fish, t, |fish| fish.derivative(&inputs, dx)).map_err(step_error)
     }
 
     fn outputs(&mut self, values: &mut Values, t: f64) -> Result<(), StepError> {
         check_model_exchange(&self.fish)?;
         let (inputs, _) = inputs_from::<T>(values);
-        self.fish.set_current_time(t);
-        self.fish.evaluate(&inputs).map_err(step_error)?;
+        at_time(&mut self.fish, t, |fish| fish.evaluate(&inputs)).map_err(step_error)?;
         T::write_outputs(self.fish.outputs(), values);
         write_states::<T>(self.fish.state(), values);
         Ok(())
@@ -256,6 +254,19 @@ impl<T: TailTable> ModelExchange for FishSlaveOf<T> {
 }
 
 /// Reads fixed-size fields from a byte slice, failing on truncation.
+/// Runs `f` on `fish` at time `t` and puts the fish's clock back. In Model
+/// Exchange the layer owns the time (fmi2SetTime, saved in its FMU states),
+/// and the derivatives and outputs are queries: they must leave the FMU
+/// state as it was, and the fish's clock is part of it (Co-Simulation's
+/// time). The dynamics are autonomous, so the time only labels the outputs.
+fn at_time<R>(fish: &mut Fish, t: f64, f: impl FnOnce(&mut Fish) -> R) -> R {
+    let clock = fish.time();
+    fish.set_current_time(t);
+    let result = f(fish);
+    fish.set_current_time(clock);
+    result
+}
+
 struct Reader<'a>(&'a [u8]);
 
 impl Reader<'_> {
@@ -341,6 +352,25 @@ mod tests {
         y[4] -= 0.04;
         slave.set_continuous_states(&y);
         (slave, values, y)
+    }
+
+    #[test]
+    fn model_exchange_queries_leave_the_serialized_state_as_it_was() {
+        // The derivatives and outputs at a time other than the fish's
+        // clock (fmi2SetTime then fmi2GetDerivatives or fmi2GetReal) are
+        // queries: the serialized FMU state is byte-identical after them.
+        let (mut slave, mut values, _) = me_fish(false, false);
+        let mut before = Vec::new();
+        slave.serialize(&mut before);
+        let mut dx = vec![0.0; slave.fish.state().len()];
+        slave
+            .derivatives(&values, 1.25, &mut dx)
+            .expect("evaluates");
+        slave.outputs(&mut values, 1.5).expect("evaluates");
+        let mut after = Vec::new();
+        slave.serialize(&mut after);
+        assert_eq!(before, after);
+        assert!(dx.iter().any(|&d| d != 0.0));
     }
 
     #[test]

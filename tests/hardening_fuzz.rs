@@ -60,6 +60,8 @@ fn the_hand_written_seeds_and_their_mutations_replay_clean() {
     assert!(total.steps_discarded >= 1, "{total:?}");
     assert!(total.deserialized >= 4, "{total:?}");
     assert!(total.deserialize_refused >= 8, "{total:?}");
+    // Model Exchange: the integrator's loop gets derivatives.
+    assert!(total.derivatives_ok >= 5, "{total:?}");
     // Seeded mutations of the seeds (a byte changed, inserted or removed
     // at a pseudo-random place), as libFuzzer's first mutations would be.
     let mut more = driver::Stats::default();
@@ -77,6 +79,7 @@ fn the_hand_written_seeds_and_their_mutations_replay_clean() {
         more.add(&driver::run(&s));
     }
     assert!(more.steps_ok > 0 && more.errors > 0, "{more:?}");
+    assert!(more.derivatives_ok > 0, "{more:?}");
 }
 
 #[test]

@@ -1,4 +1,5 @@
-//! Every binary of fish.fmu and controller.fmu on its platform.
+//! Every binary of fish.fmu, fish3links.fmu (the tables generated for
+//! another number of tail links) and controller.fmu on its platform.
 //!
 //! - The C importer tests/c/cosim.c, built for each platform (gcc; MinGW's
 //!   gcc; aarch64-linux-gnu-gcc), loads the library from the unzipped
@@ -26,6 +27,9 @@ mod packaged;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use fish::slave::FishSlaveOf;
+use fmi_layer::guid::guid_of;
+use fmi_layer::variables::ModelInfo;
 use packaged::{repo_root, text};
 
 /// The folder the archive is unzipped to and the programs built in.
@@ -80,8 +84,8 @@ fn build_importer(compiler: &str, exe: &Path, extra: &[&str]) {
 /// The GUID and the value references of the input changed mid-run
 /// (tbf), the parameter set before initialization (servo_voltage), and
 /// the outputs compared.
-fn run_args(library: &str) -> Vec<String> {
-    let info = &fish::table::MODEL_INFO;
+fn run_args(fish: &Fish, library: &str) -> Vec<String> {
+    let info = fish.info;
     let vr = |name: &str| {
         info.variables
             .iter()
@@ -91,7 +95,7 @@ fn run_args(library: &str) -> Vec<String> {
     };
     let mut args = vec![
         library.to_owned(),
-        fmi_layer::guid::guid_of::<fish::slave::FishSlave>(),
+        fish.guid.clone(),
         "3000".into(),
         "0.01".into(),
         vr("tbf"),
@@ -128,14 +132,43 @@ fn rows(stdout: &str) -> Vec<Vec<f64>> {
     rows
 }
 
+/// One of the fish archives the platform tests run: fish.fmu, and
+/// fish3links.fmu for the tables generated for another number of links.
+struct Fish {
+    fmu: &'static Path,
+    info: &'static ModelInfo,
+    guid: String,
+}
+
+impl Fish {
+    fn id(&self) -> &'static str {
+        self.info.model_identifier
+    }
+}
+
+fn fishes() -> [Fish; 2] {
+    [
+        Fish {
+            fmu: packaged::fish_fmu(),
+            info: &fish::table::MODEL_INFO,
+            guid: guid_of::<fish::slave::FishSlave>(),
+        },
+        Fish {
+            fmu: packaged::fish3links_fmu(),
+            info: &fish::table::links3::MODEL_INFO,
+            guid: guid_of::<FishSlaveOf<fish::table::links3::Table>>(),
+        },
+    ]
+}
+
 /// linux64's run, natively.
-fn linux64_rows(dir: &Path) -> Vec<Vec<f64>> {
+fn linux64_rows(fish: &Fish, dir: &Path) -> Vec<Vec<f64>> {
     let exe = dir.join("cosim-linux64");
     build_importer("gcc", &exe, &["-ldl", "-lm"]);
-    let lib = dir.join("binaries/linux64/fish.so");
+    let lib = dir.join(format!("binaries/linux64/{}.so", fish.id()));
     rows(&run(
         Command::new(&exe)
-            .args(run_args(lib.to_str().expect("path")))
+            .args(run_args(fish, lib.to_str().expect("path")))
             .env("COSIM_PRINT", "1"),
         "cosim on linux64",
     ))
@@ -167,9 +200,15 @@ fn assert_equal_to_linux64(platform: &str, linux: &[Vec<f64>], other: &[Vec<f64>
 
 #[test]
 fn win64_under_wine_equals_linux64() {
-    let dir = work_dir("fish-win64");
-    unzip(packaged::fish_fmu(), &dir);
-    let linux = linux64_rows(&dir);
+    for fish in fishes() {
+        win64_equals_linux64(&fish);
+    }
+}
+
+fn win64_equals_linux64(fish: &Fish) {
+    let dir = work_dir(&format!("{}-win64", fish.id()));
+    unzip(fish.fmu, &dir);
+    let linux = linux64_rows(fish, &dir);
 
     let bin = dir.join("binaries/win64");
     let exe = bin.join("cosim.exe");
@@ -187,34 +226,40 @@ fn win64_under_wine_equals_linux64() {
         Command::new("wine")
             .current_dir(&bin)
             .arg("cosim.exe")
-            .args(run_args("fish.dll"))
+            .args(run_args(fish, &format!("{}.dll", fish.id())))
             .env("WINEPREFIX", &prefix)
             .env("WINEDEBUG", "-all")
             .env("WINEDLLOVERRIDES", "bcryptprimitives=n;mscoree,mshtml=")
             .env("COSIM_PRINT", "1"),
         "cosim.exe under wine",
     );
-    assert_equal_to_linux64("win64", &linux, &rows(&out));
+    assert_equal_to_linux64(&format!("{} win64", fish.id()), &linux, &rows(&out));
 }
 
 #[test]
 fn aarch64_under_qemu_equals_linux64() {
-    let dir = work_dir("fish-aarch64");
-    unzip(packaged::fish_fmu(), &dir);
-    let linux = linux64_rows(&dir);
+    for fish in fishes() {
+        aarch64_equals_linux64(&fish);
+    }
+}
+
+fn aarch64_equals_linux64(fish: &Fish) {
+    let dir = work_dir(&format!("{}-aarch64", fish.id()));
+    unzip(fish.fmu, &dir);
+    let linux = linux64_rows(fish, &dir);
 
     let exe = dir.join("cosim-aarch64");
     build_importer("aarch64-linux-gnu-gcc", &exe, &["-ldl", "-lm"]);
-    let lib = dir.join("binaries/aarch64-linux/fish.so");
+    let lib = dir.join(format!("binaries/aarch64-linux/{}.so", fish.id()));
     let out = run(
         Command::new("qemu-aarch64-static")
             .args(["-L", "/usr/aarch64-linux-gnu"])
             .arg(&exe)
-            .args(run_args(lib.to_str().expect("path")))
+            .args(run_args(fish, lib.to_str().expect("path")))
             .env("COSIM_PRINT", "1"),
         "cosim under qemu-aarch64",
     );
-    assert_equal_to_linux64("aarch64-linux", &linux, &rows(&out));
+    assert_equal_to_linux64(&format!("{} aarch64-linux", fish.id()), &linux, &rows(&out));
 }
 
 /// The dynamic symbols a library defines, by binutils' objdump.
@@ -283,6 +328,7 @@ fn every_shipped_binary_exports_the_fmi2_functions_and_needs_glibc_2_17_at_most(
     // controller.fmu is Co-Simulation only.
     for (model, fmu, model_exchange) in [
         ("fish", packaged::fish_fmu(), fish_me),
+        ("fish3links", packaged::fish3links_fmu(), fish_me),
         ("controller", packaged::controller_fmu(), false),
     ] {
         let dir = work_dir(&format!("{model}-symbols"));

@@ -87,6 +87,8 @@ pub struct Stats {
     pub deserialize_refused: u64,
     /// Failed calls whose before/after states were compared.
     pub state_checks: u64,
+    /// fmi2GetDerivatives calls (Model Exchange) that returned fmi2OK.
+    pub derivatives_ok: u64,
 }
 
 impl Stats {
@@ -99,6 +101,7 @@ impl Stats {
         self.deserialized += o.deserialized;
         self.deserialize_refused += o.deserialize_refused;
         self.state_checks += o.state_checks;
+        self.derivatives_ok += o.derivatives_ok;
     }
 }
 
@@ -325,6 +328,8 @@ const POOL: usize = 4;
 
 struct Driver {
     instances: [fmi2Component; 2],
+    /// Whether instance k was made for Model Exchange.
+    model_exchange: [bool; 2],
     states: [fmi2FMUstate; SLOTS],
     pool: Vec<Vec<u8>>,
     cb: Box<fmi2CallbackFunctions>,
@@ -345,6 +350,7 @@ impl Driver {
     fn new() -> Self {
         Driver {
             instances: [ptr::null_mut(); 2],
+            model_exchange: [false; 2],
             states: [ptr::null_mut(); SLOTS],
             pool: Vec::new(),
             cb: Box::new(callbacks()),
@@ -354,15 +360,20 @@ impl Driver {
         }
     }
 
-    fn instantiate(&mut self, k: usize, logging_on: bool) {
+    fn instantiate(&mut self, k: usize, logging_on: bool, model_exchange: bool) {
         if !self.instances[k].is_null() {
             return;
         }
+        let kind = if model_exchange {
+            fmi2Type_fmi2ModelExchange
+        } else {
+            fmi2Type_fmi2CoSimulation
+        };
         // SAFETY: valid strings and callbacks that outlive the instance.
         let c = unsafe {
             x::fmi2Instantiate(
                 c"fuzz".as_ptr(),
-                fmi2Type_fmi2CoSimulation,
+                kind,
                 self.guid.as_ptr(),
                 c"file:///nonexistent".as_ptr(),
                 &*self.cb,
@@ -373,11 +384,12 @@ impl Driver {
         assert!(!c.is_null(), "fmi2Instantiate with valid arguments");
         self.stats.calls += 1;
         self.instances[k] = c;
+        self.model_exchange[k] = model_exchange;
     }
 
-    /// Instance `k`, made if needed.
+    /// Instance `k`, made if needed (for Co-Simulation).
     fn inst(&mut self, k: usize) -> fmi2Component {
-        self.instantiate(k, false);
+        self.instantiate(k, false, false);
         self.instances[k]
     }
 
@@ -480,6 +492,124 @@ impl Driver {
             }
             DISCARD => self.stats.steps_discarded += 1,
             _ => {}
+        }
+        Some(())
+    }
+
+    /// One call of Model Exchange's own functions on the ME instance `c`
+    /// (the integrator's side of the interface), its arguments from the
+    /// input: times, states (the instance's own, one of them replaced by an
+    /// input Real, or NaN), vector lengths right or wrong, any call in any
+    /// state. The same checks as every call; derivatives and event
+    /// indicators answered with fmi2OK must be finite.
+    fn model_exchange_call(&mut self, inp: &mut Input<'_>, c: fmi2Component) -> Option<()> {
+        let sel = inp.u8()?;
+        let nx = fmi_layer::model_exchange::states(&MODEL_INFO).count();
+        // A wrong length from the high bits: one short, one long, zero.
+        let n = match sel >> 6 {
+            0 | 1 => nx,
+            2 => nx - 1,
+            _ => [0, nx + 1][usize::from(sel & 8 != 0)],
+        };
+        match sel % 8 {
+            0 => {
+                let t = inp.real()?;
+                // SAFETY: live instance.
+                self.call(c, "fmi2SetTime", Kind::Mutation, || unsafe {
+                    x::fmi2SetTime(c, t)
+                });
+            }
+            1 => {
+                let mut states = vec![0.0; nx + 1];
+                // SAFETY: an array of nx elements; a query.
+                let got = unsafe { x::fmi2GetContinuousStates(c, states.as_mut_ptr(), nx) };
+                self.stats.calls += 1;
+                if got != OK {
+                    states.fill(0.0);
+                }
+                let k = usize::from(inp.u8()?) % nx;
+                states[k] = inp.real()?;
+                // SAFETY: an array of at least n elements (n <= nx + 1).
+                self.call(c, "fmi2SetContinuousStates", Kind::Mutation, || unsafe {
+                    x::fmi2SetContinuousStates(c, states.as_ptr(), n)
+                });
+            }
+            2 => {
+                let mut dx = vec![0.0; nx + 1];
+                // SAFETY: an array of at least n elements.
+                let st = self.call(c, "fmi2GetDerivatives", Kind::Query, || unsafe {
+                    x::fmi2GetDerivatives(c, dx.as_mut_ptr(), n)
+                });
+                if st == OK {
+                    self.stats.derivatives_ok += 1;
+                    assert!(
+                        dx[..n].iter().all(|v| v.is_finite()),
+                        "fmi2GetDerivatives answered fmi2OK with {dx:?}"
+                    );
+                }
+            }
+            3 => {
+                let (mut enter, mut terminate) = (fmi2False as i32, fmi2False as i32);
+                let no_prior = i32::from(sel & 0x10 != 0);
+                // SAFETY: writable flags.
+                self.call(
+                    c,
+                    "fmi2CompletedIntegratorStep",
+                    Kind::Mutation,
+                    || unsafe {
+                        x::fmi2CompletedIntegratorStep(c, no_prior, &mut enter, &mut terminate)
+                    },
+                );
+            }
+            4 => {
+                // SAFETY: live instance.
+                self.call(c, "fmi2EnterEventMode", Kind::Mutation, || unsafe {
+                    x::fmi2EnterEventMode(c)
+                });
+            }
+            5 => {
+                let mut info = fmi2EventInfo {
+                    newDiscreteStatesNeeded: 0,
+                    terminateSimulation: 0,
+                    nominalsOfContinuousStatesChanged: 0,
+                    valuesOfContinuousStatesChanged: 0,
+                    nextEventTimeDefined: 0,
+                    nextEventTime: 0.0,
+                };
+                // SAFETY: a writable event info.
+                self.call(c, "fmi2NewDiscreteStates", Kind::Mutation, || unsafe {
+                    x::fmi2NewDiscreteStates(c, &mut info)
+                });
+            }
+            6 => {
+                // SAFETY: live instance.
+                self.call(
+                    c,
+                    "fmi2EnterContinuousTimeMode",
+                    Kind::Mutation,
+                    || unsafe { x::fmi2EnterContinuousTimeMode(c) },
+                );
+            }
+            _ => {
+                // fish.fmu has no event indicators: 0 is the right length.
+                let mut z = [0.0; 2];
+                let nz = usize::from(sel & 0x10 != 0);
+                // SAFETY: an array of at least nz elements.
+                self.call(c, "fmi2GetEventIndicators", Kind::Query, || unsafe {
+                    x::fmi2GetEventIndicators(c, z.as_mut_ptr(), nz)
+                });
+                let mut nominal = vec![0.0; nx + 1];
+                // SAFETY: an array of at least n elements.
+                let st = self.call(
+                    c,
+                    "fmi2GetNominalsOfContinuousStates",
+                    Kind::Query,
+                    || unsafe { x::fmi2GetNominalsOfContinuousStates(c, nominal.as_mut_ptr(), n) },
+                );
+                if st == OK {
+                    assert!(nominal[..n].iter().all(|v| v.is_finite() && *v > 0.0));
+                }
+            }
         }
         Some(())
     }
@@ -590,6 +720,7 @@ impl Driver {
                     x::fmi2ExitInitializationMode(c)
                 });
             }
+            3..=7 if self.model_exchange[k] => self.model_exchange_call(inp, c)?,
             3..=7 => self.step(inp, c)?,
             8 | 9 => {
                 let n = usize::from(inp.u8()? % 5);
@@ -917,7 +1048,9 @@ impl Driver {
                 // SAFETY: a live instance, freed once.
                 unsafe { x::fmi2FreeInstance(c) };
                 self.instances[k] = ptr::null_mut();
-                self.instantiate(k, inp.u8()? % 2 == 1);
+                // Bit 0: logging on; bit 1: a Model Exchange instance.
+                let flags = inp.u8()?;
+                self.instantiate(k, flags & 1 == 1, flags & 2 == 2);
             }
             _ => {
                 // Straight to stepping: the usual start-up sequence (6 of
@@ -1225,6 +1358,90 @@ pub fn seeds() -> Vec<Vec<u8>> {
             vec![1, 10, 3, 6, 7, 9, 12, 0, 0, 0, 0, 0],
             vec![2],
             steps(2, 0.01),
+        ]
+        .concat(),
+    );
+    // Model Exchange: an instance made for ME, through event mode into
+    // continuous time, the integrator's loop (time, states, derivatives,
+    // completed step), FMU states, and reset.
+    let me = |sel: u8, args: Vec<u8>| [vec![3, sel], args].concat();
+    let state = |k: u8, x: Vec<u8>| [vec![k], x].concat();
+    let for_me = vec![25, 0, 2];
+    let into_continuous_time = [vec![STARTUP], me(5, vec![]), me(6, vec![])].concat();
+    out.push(
+        [
+            for_me.clone(),
+            into_continuous_time.clone(),
+            me(0, real(0.01)),
+            me(2, vec![]),
+            me(3, vec![]),
+            me(1, state(16, real(0.5))), // the wave phase
+            me(2, vec![]),
+            me(3, vec![]),
+            get_state(0),
+            me(0, real(0.02)),
+            me(2, vec![]),
+            set_state(0),
+            me(2, vec![]),
+            me(7, vec![]), // no event indicators; the nominals
+            me(4, vec![]),
+            me(5, vec![]),
+            me(6, vec![]),
+            me(2, vec![]),
+            serialize(0),
+            deserialize(0, 1, 0),
+            set_state(1),
+            me(2, vec![]),
+            vec![20, 1], // fmi2Reset
+            into_continuous_time.clone(),
+            me(2, vec![]),
+        ]
+        .concat(),
+    );
+    // Each refusal (an error ends the instance's run, so one per input),
+    // then reset and derivatives again: derivatives before
+    // initialization, one event indicator, nx - 1, no and nx + 1
+    // derivatives, no states, a NaN roll.
+    let refusals = [
+        me(2, vec![]),
+        [into_continuous_time.clone(), me(0x17, vec![])].concat(),
+        [into_continuous_time.clone(), me(0x82, vec![])].concat(),
+        [into_continuous_time.clone(), me(0xC2, vec![])].concat(),
+        [into_continuous_time.clone(), me(0xCA, vec![])].concat(),
+        [into_continuous_time.clone(), me(0xC1, state(0, real(0.0)))].concat(),
+        [
+            into_continuous_time.clone(),
+            me(1, state(3, special(0))),
+            me(2, vec![]),
+        ]
+        .concat(),
+    ];
+    for refusal in refusals {
+        out.push(
+            [
+                for_me.clone(),
+                refusal,
+                vec![20, 1],
+                into_continuous_time.clone(),
+                me(2, vec![]),
+            ]
+            .concat(),
+        );
+    }
+    // A Co-Simulation and a Model Exchange instance sharing FMU states.
+    out.push(
+        [
+            vec![STARTUP],
+            steps(3, 0.01),
+            get_state(0),
+            on_second(vec![25, 0, 2]),
+            on_second(vec![STARTUP]),
+            on_second(set_state(0)),
+            on_second(me(6, vec![])),
+            on_second(me(2, vec![])),
+            on_second(get_state(1)),
+            set_state(1),
+            steps(1, 0.01),
         ]
         .concat(),
     );

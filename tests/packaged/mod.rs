@@ -57,17 +57,19 @@ pub fn text(out: &Output) -> String {
     )
 }
 
-/// Runs a packaging binary of the `fmu` package and returns the archive it
-/// reports (its last line of output).
-fn package(bin: &str) -> Result<PathBuf, String> {
+/// Runs a packaging binary of the `fmu` package with `args` and returns
+/// the archive it reports (its last line of output).
+fn package(bin: &str, args: &[&str]) -> Result<PathBuf, String> {
     let out = Command::new(cargo())
         .current_dir(repo_root())
-        .args(["run", "--release", "-q", "-p", "fmu", "--bin", bin])
+        .args(["run", "--release", "-q", "-p", "fmu", "--bin", bin, "--"])
+        .args(args)
         .output()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !out.status.success() {
         return Err(format!(
-            "`cargo run --release -p fmu --bin {bin}` failed ({}):\n{}",
+            "`cargo run --release -p fmu --bin {bin} -- {}` failed ({}):\n{}",
+            args.join(" "),
             out.status,
             text(&out)
         ));
@@ -87,8 +89,12 @@ fn package(bin: &str) -> Result<PathBuf, String> {
     Ok(path)
 }
 
-fn once(cell: &'static OnceLock<Result<PathBuf, String>>, bin: &str) -> &'static Path {
-    match cell.get_or_init(|| package(bin)) {
+fn once(
+    cell: &'static OnceLock<Result<PathBuf, String>>,
+    bin: &str,
+    args: &[&str],
+) -> &'static Path {
+    match cell.get_or_init(|| package(bin, args)) {
         Ok(p) => p,
         Err(e) => panic!("{e}"),
     }
@@ -97,13 +103,20 @@ fn once(cell: &'static OnceLock<Result<PathBuf, String>>, bin: &str) -> &'static
 /// fish.fmu, packaged for every platform.
 pub fn fish_fmu() -> &'static Path {
     static FMU: OnceLock<Result<PathBuf, String>> = OnceLock::new();
-    once(&FMU, "fish")
+    once(&FMU, "fish", &[])
+}
+
+/// fish3links.fmu (the fish with three tail links, `--links 3`), packaged
+/// for every platform.
+pub fn fish3links_fmu() -> &'static Path {
+    static FMU: OnceLock<Result<PathBuf, String>> = OnceLock::new();
+    once(&FMU, "fish", &["--links", "3"])
 }
 
 /// controller.fmu, packaged for every platform.
 pub fn controller_fmu() -> &'static Path {
     static FMU: OnceLock<Result<PathBuf, String>> = OnceLock::new();
-    once(&FMU, "controller")
+    once(&FMU, "controller", &[])
 }
 
 /// The folder of the FMI 2.0 headers that fmi-sys ships (from `cargo
