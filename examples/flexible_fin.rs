@@ -17,6 +17,9 @@
 //!
 //! `cargo run --release --example flexible_fin > docs/data/flexible_fin.csv`
 
+#[path = "common/mod.rs"]
+mod common;
+
 use fish::model::tail::{JointDrive, Link};
 use fish::model::{Fish, Inputs, Params};
 use std::f64::consts::PI;
@@ -50,38 +53,6 @@ fn tail(p: &Params, f_n: Option<f64>) -> Vec<Link> {
     with(k, 2.0 * ZETA * (k * m_pp).sqrt())
 }
 
-/// Settled forward speed at `tbf` \[m/s\].
-fn steady_speed(p: &Params, links: &[Link], tbf: f64) -> f64 {
-    let inputs = Inputs {
-        tbf,
-        ..Inputs::DEFAULT
-    };
-    let mut fish = Fish::with_links(*p, links).expect("a valid tail");
-    fish.place_tail_on_reference(&inputs)
-        .expect("the reference");
-    let period = 1.0 / tbf;
-    let samples = 50;
-    let mut beats: Vec<f64> = Vec::new();
-    let mean = |b: &[f64]| b.iter().sum::<f64>() / b.len() as f64;
-    while (beats.len() as f64) * period < 240.0 {
-        let mut sum = 0.0;
-        for _ in 0..samples {
-            fish.advance(&inputs, period / samples as f64)
-                .expect("the fish swims");
-            sum += fish.outputs().speed;
-        }
-        beats.push(sum / samples as f64);
-        let n = beats.len();
-        if n >= 10 {
-            let (last, before) = (mean(&beats[n - 5..]), mean(&beats[n - 10..n - 5]));
-            if (last - before).abs() <= 2e-3 * last.abs() {
-                return last;
-            }
-        }
-    }
-    mean(&beats[beats.len() - 5..])
-}
-
 fn main() {
     let p = Params {
         tolerance: 1e-6,
@@ -102,7 +73,12 @@ fn main() {
         let mut best = (0.0, 0.0);
         for i in 3..=28 {
             let tbf = f64::from(i) / 10.0;
-            let u = steady_speed(&p, &links, tbf);
+            let inputs = Inputs {
+                tbf,
+                ..Inputs::DEFAULT
+            };
+            let fish = Fish::with_links(p, &links).expect("a valid tail");
+            let u = common::steady_speed(fish, &inputs, 2e-3);
             println!("{name},{tbf},{u}");
             if u > best.1 {
                 best = (tbf, u);

@@ -19,38 +19,12 @@
 //!
 //! `cargo run --release --example tail_links > docs/data/tail_links.csv`
 
+#[path = "common/mod.rs"]
+mod common;
+
 use fish::model::tail::Link;
 use fish::model::{Fish, Inputs, Params};
 use nalgebra::{DMatrix, DVector};
-
-/// Settled forward speed with `links` \[m/s\] at 1 Hz.
-fn steady_speed(p: &Params, links: &[Link]) -> f64 {
-    let inputs = Inputs::DEFAULT;
-    let mut fish = Fish::with_links(*p, links).expect("a valid tail");
-    fish.place_tail_on_reference(&inputs)
-        .expect("the reference");
-    let period = 1.0 / inputs.tbf;
-    let samples = 50;
-    let mut beats: Vec<f64> = Vec::new();
-    let mean = |b: &[f64]| b.iter().sum::<f64>() / b.len() as f64;
-    while (beats.len() as f64) * period < 240.0 {
-        let mut sum = 0.0;
-        for _ in 0..samples {
-            fish.advance(&inputs, period / samples as f64)
-                .expect("the fish swims");
-            sum += fish.outputs().speed;
-        }
-        beats.push(sum / samples as f64);
-        let n = beats.len();
-        if n >= 10 {
-            let (last, before) = (mean(&beats[n - 5..]), mean(&beats[n - 10..n - 5]));
-            if (last - before).abs() <= 2e-5 * last.abs() {
-                return last;
-            }
-        }
-    }
-    mean(&beats[beats.len() - 5..])
-}
 
 /// The order q of an error C / n^q from the strides at a < b < c: the
 /// root of (a^-q - b^-q) / (b^-q - c^-q) = (S_b - S_a) / (S_c - S_b), by
@@ -84,7 +58,8 @@ fn main() {
     println!("links,speed,stride");
     let mut strides = Vec::new();
     for n in [1usize, 2, 3, 4, 5, 6, 8, 12, 16, 24, 32] {
-        let u = steady_speed(&p, &Link::uniform_tail(&p, n));
+        let fish = Fish::with_links(p, &Link::uniform_tail(&p, n)).expect("a valid tail");
+        let u = common::steady_speed(fish, &Inputs::DEFAULT, 2e-5);
         println!("{n},{u},{}", u / Inputs::DEFAULT.tbf);
         strides.push((n as f64, u / Inputs::DEFAULT.tbf));
     }

@@ -286,51 +286,8 @@ impl Reader<'_> {
 mod tests {
     use super::*;
     use crate::table::{MODEL_INFO, Var};
-    use fmi_layer::variables::{Causality, VarType};
+    use fmi_layer::variables::Causality;
 
-    #[test]
-    fn every_parameter_and_input_sets_a_field_of_its_own() {
-        // Each parameter and input, moved off its start value (and each
-        // input's derivative off 0), changes what the model is given, and
-        // no two change it alike: none is bound to nothing, none to
-        // another's field.
-        let start = Values::at_start(&MODEL_INFO);
-        let given = |values: &Values| {
-            (
-                model_from::<links2::Table>(values),
-                inputs_from::<links2::Table>(values),
-            )
-        };
-        let mut seen = vec![given(&start)];
-        for &var in Var::ALL {
-            let (vr, v) = (var.vr(), var.variable());
-            if !matches!(v.causality, Causality::Parameter | Causality::Input) {
-                continue;
-            }
-            let mut moved = vec![];
-            let mut values = start.clone();
-            match v.var_type {
-                VarType::Real => values.set_real(vr, 1.5 * values.real(vr) + 0.25),
-                VarType::Boolean => values.set_boolean(vr, !values.boolean(vr)),
-                other => panic!("{}: no {other:?} variables in the fish", v.name),
-            }
-            moved.push(values);
-            if v.causality == Causality::Input {
-                let mut values = start.clone();
-                values.set_real_derivative(vr, 0.5);
-                moved.push(values);
-            }
-            for values in moved {
-                let now = given(&values);
-                assert!(!seen.contains(&now), "{} sets no field of its own", v.name);
-                seen.push(now);
-            }
-        }
-    }
-
-    /// The fish behind the Model Exchange interface at a generic state: 0.7 s
-    /// of swimming while turning, then tilted in roll and pitch (so that no
-    /// state is zero), with `ideal_servo` and `clamped` as given.
     fn me_fish(ideal: bool, clamped: bool) -> (FishSlave, Values, Vec<f64>) {
         let mut values = Values::at_start(&MODEL_INFO);
         values.set_boolean(Var::IdealServo.vr(), ideal);

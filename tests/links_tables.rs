@@ -77,7 +77,8 @@ fn check<T: TailTable>(n: usize) -> String {
 
     // Every parameter and input, moved off its start value (and each
     // input's derivative off 0), changes what the model is given, and no
-    // two change it alike.
+    // two change it alike: none is bound to nothing, none to another's
+    // field (fish.fmu's bindings are the n = 2 case).
     let start = Values::at_start(info);
     let given = |values: &Values| {
         let (mut inputs, mut rates) = (Inputs::DEFAULT, Inputs::CONSTANT);
