@@ -14,7 +14,9 @@
 //! Reference FMUs write theirs.
 //!
 //! Model Exchange: the `derivative` of every variable that has one, and
-//! for a model that offers Model Exchange its [`ModelExchangeInfo`], are
+//! for a model that offers Model Exchange its
+//! [`ModelExchangeInfo`](crate::model_exchange::ModelExchangeInfo), and a
+//! tag when it provides directional derivatives ([`Capabilities`]), are
 //! hashed after every other field, and only when present, so a
 //! Co-Simulation table without derivatives keeps the GUID it had before
 //! they existed. Use [`guid_of`] for a model (it sees its Model Exchange
@@ -22,8 +24,7 @@
 
 use sha2::{Digest, Sha256};
 
-use super::model_exchange::{ModelExchangeInfo, info_of};
-use super::slave::Slave;
+use super::slave::{Capabilities, Slave};
 use super::variables::{Initial, ModelInfo, Start, ValueReference, Variable};
 
 /// Feeds fields into the hash without ambiguity: every string is length
@@ -114,9 +115,9 @@ impl Feed {
 }
 
 /// The 16 bytes of the GUID: SHA-256 of every field of `info` (and of
-/// `model_exchange`, if given), truncated, with the RFC 9562 version (8)
+/// the `capabilities` a model has), truncated, with the RFC 9562 version (8)
 /// and variant (binary 10) bits set.
-pub fn guid_bytes_with(info: &ModelInfo, model_exchange: Option<&ModelExchangeInfo>) -> [u8; 16] {
+pub fn guid_bytes_with(info: &ModelInfo, capabilities: &Capabilities) -> [u8; 16] {
     let mut f = Feed(Sha256::new());
     f.str("fmi-layer guid v1");
     f.str(info.model_name);
@@ -167,9 +168,12 @@ pub fn guid_bytes_with(info: &ModelInfo, model_exchange: Option<&ModelExchangeIn
             f.u64(u64::from(state));
         }
     }
-    if let Some(me) = model_exchange {
+    if let Some(me) = capabilities.model_exchange {
         f.str("model exchange");
         f.u64(me.number_of_event_indicators as u64);
+    }
+    if capabilities.provides_directional_derivative {
+        f.str("directional derivative");
     }
 
     let digest = f.0.finalize();
@@ -182,25 +186,25 @@ pub fn guid_bytes_with(info: &ModelInfo, model_exchange: Option<&ModelExchangeIn
 
 /// [`guid_bytes_with`] for a table without Model Exchange.
 pub fn guid_bytes(info: &ModelInfo) -> [u8; 16] {
-    guid_bytes_with(info, None)
+    guid_bytes_with(info, &Capabilities::CO_SIMULATION)
 }
 
 /// The GUID of the Co-Simulation FMU described by `info` (a model without
 /// Model Exchange), as `{xxxxxxxx-xxxx-8xxx-yxxx-xxxxxxxxxxxx}`
 /// (lower-case hex, braces).
 pub fn guid(info: &ModelInfo) -> String {
-    guid_with(info, None)
+    guid_with(info, &Capabilities::CO_SIMULATION)
 }
 
 /// The GUID of model `S`: of its table and, if it offers one, of its Model
 /// Exchange interface. What its fmi2Instantiate checks.
 pub fn guid_of<S: Slave>() -> String {
-    guid_with(S::info(), info_of::<S>().as_ref())
+    guid_with(S::info(), &Capabilities::of::<S>())
 }
 
-/// The GUID of the FMU described by `info` and `model_exchange`.
-pub fn guid_with(info: &ModelInfo, model_exchange: Option<&ModelExchangeInfo>) -> String {
-    let b = guid_bytes_with(info, model_exchange);
+/// The GUID of the FMU described by `info` and `capabilities`.
+pub fn guid_with(info: &ModelInfo, capabilities: &Capabilities) -> String {
+    let b = guid_bytes_with(info, capabilities);
     let hex: String = b.iter().map(|x| format!("{x:02x}")).collect();
     format!(
         "{{{}-{}-{}-{}-{}}}",

@@ -15,8 +15,7 @@
 use std::collections::HashSet;
 
 use super::guid::guid_with;
-use super::model_exchange::{ModelExchangeInfo, info_of};
-use super::slave::Slave;
+use super::slave::{Capabilities, Slave};
 use super::variables::{
     Causality, Initial, ModelInfo, Start, Unit, ValueReference, VarType, Variability, Variable,
 };
@@ -202,33 +201,33 @@ fn scalar_variable(w: &mut XmlWriter, index: usize, v: &Variable) {
 /// The table should pass [`check_table`] first; this function writes what
 /// it is given.
 pub fn model_description_xml(info: &ModelInfo) -> String {
-    model_description_xml_with(info, None)
+    model_description_xml_with(info, &Capabilities::CO_SIMULATION)
 }
 
 /// The modelDescription.xml of model `S`: with `<ModelExchange>` when it
 /// offers Model Exchange.
 pub fn model_description_xml_of<S: Slave>() -> String {
-    model_description_xml_with(S::info(), info_of::<S>().as_ref())
+    model_description_xml_with(S::info(), &Capabilities::of::<S>())
 }
 
 /// The modelDescription.xml of the FMU described by `info`, with a
 /// `<ModelExchange>` element (before `<CoSimulation>`, as the XSD orders
-/// them) when `model_exchange` is given. Continuous states are written
+/// them) when the `capabilities` have one, and
+/// `providesDirectionalDerivative` on both interfaces as they say. Continuous states are written
 /// whenever the table has derivatives: the `derivative` attribute of each
 /// derivative's Real, ModelStructure/Derivatives (one Unknown per
 /// derivative, with its `depends_on`), and the states and derivatives with
 /// initial approx or calculated among the InitialUnknowns.
-pub fn model_description_xml_with(
-    info: &ModelInfo,
-    model_exchange: Option<&ModelExchangeInfo>,
-) -> String {
+pub fn model_description_xml_with(info: &ModelInfo, capabilities: &Capabilities) -> String {
+    let model_exchange = capabilities.model_exchange.as_ref();
+    let directional = capabilities.provides_directional_derivative;
     let mut w = XmlWriter::new();
     w.open_wrapped(
         "fmiModelDescription",
         &[
             attr("fmiVersion", "2.0"),
             attr("modelName", info.model_name),
-            attr("guid", guid_with(info, model_exchange)),
+            attr("guid", guid_with(info, capabilities)),
             attr("description", info.description),
             attr("version", info.version),
             attr("generationTool", generation_tool(info)),
@@ -253,7 +252,7 @@ pub fn model_description_xml_with(
                 bool_attr("canNotUseMemoryManagementFunctions", true),
                 bool_attr("canGetAndSetFMUstate", true),
                 bool_attr("canSerializeFMUstate", true),
-                bool_attr("providesDirectionalDerivative", false),
+                bool_attr("providesDirectionalDerivative", directional),
             ],
         );
     }
@@ -274,7 +273,7 @@ pub fn model_description_xml_with(
             bool_attr("canNotUseMemoryManagementFunctions", true),
             bool_attr("canGetAndSetFMUstate", true),
             bool_attr("canSerializeFMUstate", true),
-            bool_attr("providesDirectionalDerivative", false),
+            bool_attr("providesDirectionalDerivative", directional),
         ],
     );
 

@@ -1,7 +1,7 @@
 //! The seam between the generic FMI layer and a model: the [`Slave`] trait
 //! and the [`Values`] store that the layer keeps for every variable.
 
-use super::hooks::ModelExchangeHooks;
+use super::hooks::{ModelExchangeHooks, ModelExchangeInfo};
 use super::variables::{ModelInfo, ValueReference};
 
 pub use super::values::{Scalar, StepError, Values};
@@ -32,6 +32,46 @@ pub trait Slave: Clone + Send + Sized + 'static {
         Ok(())
     }
 
+    /// Whether the model computes directional derivatives
+    /// ([`Slave::directional_derivative`]): `providesDirectionalDerivative`
+    /// of modelDescription.xml (Co-Simulation and Model Exchange alike) and
+    /// part of the GUID. False by default: fmi2GetDirectionalDerivative then
+    /// logs that it is not provided and returns fmi2Error.
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = false;
+
+    /// The directional derivative `dv_unknown = (d unknown / d known) dv_known`
+    /// (FMI 2.0.4, section 2.1.9) at time `t`, the model's current states
+    /// and the inputs and parameters in `values`: for every value reference
+    /// in `unknown` (a Real output, or a state derivative of the table),
+    /// the derivative along the seed `dv_known[k]` on `known[k]` (a Real
+    /// input, or in Model Exchange a continuous state, the variable its
+    /// derivative is [`derivative_of`](crate::variables::Variable::derivative_of)),
+    /// written to `dv_unknown` in the order of `unknown`. A known listed
+    /// twice contributes both seeds.
+    ///
+    /// The layer has checked the call sequence, that `known` and `dv_known`
+    /// have the same length and `unknown` and `dv_unknown` too, that every
+    /// unknown and known is one the standard allows in the current mode,
+    /// and that every seed is finite; it checks the results for finiteness.
+    /// Called only when [`Slave::PROVIDES_DIRECTIONAL_DERIVATIVE`] is true
+    /// (the default answers that it is not provided). `&mut self` for a
+    /// workspace, as in [`ModelExchange::derivatives`](crate::model_exchange::ModelExchange::derivatives):
+    /// the states stay as they were.
+    fn directional_derivative(
+        &mut self,
+        values: &Values,
+        t: f64,
+        known: &[ValueReference],
+        dv_known: &[f64],
+        unknown: &[ValueReference],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), StepError> {
+        let _ = (values, t, known, dv_known, unknown, dv_unknown);
+        Err(StepError::Error(
+            "directional derivatives are not provided by this model".into(),
+        ))
+    }
+
     /// Builds the model from the parameters and inputs in `values` at
     /// `start_time` and writes the initial outputs into `values`. Called at
     /// fmi2ExitInitializationMode, and in Initialization mode to answer a get
@@ -53,4 +93,31 @@ pub trait Slave: Clone + Send + Sized + 'static {
     /// Rebuilds a model from bytes written by [`Slave::serialize`]; `values`
     /// have already been restored.
     fn deserialize(bytes: &[u8], values: &Values) -> Result<Self, String>;
+}
+
+/// What a model offers beyond its table and Co-Simulation, which the XML
+/// and the GUID describe: its Model Exchange interface, if any, and
+/// whether it computes directional derivatives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Capabilities {
+    /// The Model Exchange description (`None`: Co-Simulation only).
+    pub model_exchange: Option<ModelExchangeInfo>,
+    /// `providesDirectionalDerivative` of both interfaces.
+    pub provides_directional_derivative: bool,
+}
+
+impl Capabilities {
+    /// A Co-Simulation-only model without directional derivatives.
+    pub const CO_SIMULATION: Capabilities = Capabilities {
+        model_exchange: None,
+        provides_directional_derivative: false,
+    };
+
+    /// The capabilities of model `S`, from its [`Slave`] implementation.
+    pub fn of<S: Slave>() -> Capabilities {
+        Capabilities {
+            model_exchange: S::MODEL_EXCHANGE.map(|h| h.info),
+            provides_directional_derivative: S::PROVIDES_DIRECTIONAL_DERIVATIVE,
+        }
+    }
 }

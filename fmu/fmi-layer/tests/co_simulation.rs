@@ -203,7 +203,7 @@ fn input_derivatives_extrapolate_for_one_step() {
 }
 
 #[test]
-fn output_and_directional_derivatives_are_not_provided_and_say_why() {
+fn output_derivatives_are_not_provided_and_say_why() {
     let i = L::new("derivs");
     i.init(0.0);
     let mut v = [0.0];
@@ -213,20 +213,95 @@ fn output_and_directional_derivatives_are_not_provided_and_say_why() {
     };
     assert_eq!(s, ERROR);
     assert!(i.logged("maxOutputDerivativeOrder is 0"));
+}
+
+#[test]
+fn a_model_without_directional_derivatives_says_so() {
+    let i = Inst::<CsOnlyLag>::new("no-dd");
+    i.init(0.0);
+    let (s, v) = i.directional_derivative(&[DY], &[U], &[1.0]);
+    assert_eq!(s, ERROR);
+    assert!(v[0].is_nan(), "nothing written");
+    assert!(i.logged("providesDirectionalDerivative is false"));
+}
+
+#[test]
+fn co_simulation_directional_derivatives_are_the_lags_feedthrough() {
+    // The lag's analytic partials (testing::lag): d(dy)/du = 1/T, and y
+    // and ky do not depend on u (exact: they are what the model computes,
+    // 1/T rounded once).
+    let i = L::new("dd-cs");
+    assert_eq!(i.set_real(&[TC], &[0.25]), OK);
+    assert_eq!(i.set_real(&[GAIN], &[3.0]), OK);
+    i.init(0.0);
+    assert_eq!(i.step(0.0, 0.1), OK);
+    let (s, v) = i.directional_derivative(&[Y, DY, KY], &[U], &[2.0]);
+    assert_eq!(s, OK);
+    assert_eq!(v, [0.0, 2.0 / 0.25, 0.0]);
+    // A known listed twice contributes both seeds.
+    let (s, v) = i.directional_derivative(&[DY], &[U, U], &[1.0, 0.5]);
+    assert_eq!((s, v), (OK, vec![1.5 / 0.25]));
+    // No unknowns, no knowns: fmi2OK and nothing to do.
+    assert_eq!(i.directional_derivative(&[], &[], &[]).0, OK);
+    // After fmi2Terminate still (the table allows it).
+    assert_eq!(i.terminate(), OK);
+    assert_eq!(i.directional_derivative(&[DY], &[U], &[1.0]).0, OK);
+}
+
+#[test]
+fn co_simulation_directional_derivatives_refuse_what_the_standard_does_not_allow() {
+    let i = L::new("dd-cs-refuse");
+    i.init(0.0);
+    // The state y is no known in Co-Simulation.
+    let (s, v) = i.directional_derivative(&[DY], &[Y], &[1.0]);
+    assert_eq!(s, ERROR);
+    assert!(v[0].is_nan());
+    assert!(i.logged("cannot be a known: only Real inputs"));
     assert_eq!(i.reset(), OK);
     i.init(0.0);
-    // SAFETY: valid arrays of one element.
+    // A parameter is neither a known nor an unknown here.
+    assert_eq!(i.directional_derivative(&[DY], &[TC], &[1.0]).0, ERROR);
+    assert!(i.logged("\"time_constant\" (value reference 1) cannot be a known"));
+    assert_eq!(i.reset(), OK);
+    i.init(0.0);
+    assert_eq!(i.directional_derivative(&[TC], &[U], &[1.0]).0, ERROR);
+    assert!(i.logged("cannot be an unknown"));
+    assert_eq!(i.reset(), OK);
+    i.init(0.0);
+    // An Integer output is no Real unknown; an unknown value reference.
+    assert_eq!(i.directional_derivative(&[STEPS], &[U], &[1.0]).0, ERROR);
+    assert!(i.logged("not Real"));
+    assert_eq!(i.reset(), OK);
+    i.init(0.0);
+    assert_eq!(i.directional_derivative(&[9999], &[U], &[1.0]).0, ERROR);
+    assert!(i.logged("unknown value reference 9999"));
+    assert_eq!(i.reset(), OK);
+    i.init(0.0);
+    // A seed that is not finite.
+    assert_eq!(i.directional_derivative(&[DY], &[U], &[f64::NAN]).0, ERROR);
+    assert!(i.logged("dvKnown[0] = NaN rejected"));
+    assert_eq!(i.reset(), OK);
+    // Not in Initialization mode, with a reason.
+    assert_eq!(i.setup(0.0, None), OK);
+    assert_eq!(i.enter(), OK);
+    assert_eq!(i.directional_derivative(&[DY], &[U], &[1.0]).0, ERROR);
+    assert!(i.logged("not provided in Initialization mode"));
+    assert_eq!(i.reset(), OK);
+    i.init(0.0);
+    // NULL arrays with non-zero counts.
+    let mut out = [0.0];
+    // SAFETY: the one non-NULL array has the one element passed.
     let s = unsafe {
         ffi::get_directional_derivative::<Lag>(
             i.c,
-            [Y].as_ptr(),
+            [DY].as_ptr(),
             1,
-            [U].as_ptr(),
+            ptr::null(),
             1,
             [1.0].as_ptr(),
-            v.as_mut_ptr(),
+            out.as_mut_ptr(),
         )
     };
     assert_eq!(s, ERROR);
-    assert!(i.logged("providesDirectionalDerivative is false"));
+    assert!(i.logged("vKnown_ref is NULL"));
 }

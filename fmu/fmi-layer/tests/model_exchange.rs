@@ -466,11 +466,17 @@ fn the_xml_with_model_exchange_passes_the_rules() {
     assert!(!cs_only.contains("<ModelExchange"));
     assert!(cs_only.contains("<Derivatives>"));
     assert!(cs_only.contains(&format!("guid=\"{}\"", guid(&LAG_INFO))));
+    // (and the lag's directional derivatives, which CsOnlyLag lacks).
     assert_eq!(
         xml.replace(&guid_of::<Lag>(), "G")
-            .replace(&xml[me..cs], ""),
+            .replace(&xml[me..cs], "")
+            .replace(
+                "providesDirectionalDerivative=\"true\"",
+                "providesDirectionalDerivative=\"false\""
+            ),
         cs_only.replace(&guid(&LAG_INFO), "G"),
-        "the XMLs differ only by the GUID and the ModelExchange element"
+        "the XMLs differ only by the GUID, the ModelExchange element and the directional \
+         derivatives"
     );
 }
 
@@ -495,4 +501,68 @@ fn the_export_lists_are_the_standards() {
             fmi_layer::machine::Serves::Only(Interface::ModelExchange)
         );
     }
+}
+
+#[test]
+fn model_exchange_directional_derivatives_are_the_lags_jacobian() {
+    // The lag's analytic Jacobian (testing::lag) against the knowns u and
+    // the state y: d(dy)/du = 1/T, d(dy)/dy = -1/T, d(y)/dy = 1,
+    // d(ky)/dy = k; the seeds (du, dy) = (2, 0.5) give exactly these sums.
+    let i = L::new_me("dd-me");
+    assert_eq!(i.set_real(&[TC], &[0.25]), OK);
+    assert_eq!(i.set_real(&[GAIN], &[3.0]), OK);
+    i.init_me(0.0);
+    assert_eq!(i.set_continuous_states(&[0.7]), OK);
+    assert_eq!(i.set_real(&[U], &[1.5]), OK);
+    let (s, v) = i.directional_derivative(&[DY, Y, KY], &[U, Y], &[2.0, 0.5]);
+    assert_eq!(s, OK, "{:?}", i.messages());
+    assert_eq!(v, [(2.0 - 0.5) / 0.25, 0.5, 3.0 * 0.5]);
+    // Each column of J by a unit seed.
+    let (_, du) = i.directional_derivative(&[DY, Y, KY], &[U], &[1.0]);
+    let (_, dx) = i.directional_derivative(&[DY, Y, KY], &[Y], &[1.0]);
+    assert_eq!(du, [4.0, 0.0, 0.0]);
+    assert_eq!(dx, [-4.0, 1.0, 3.0]);
+    // In Event mode too.
+    assert_eq!(i.enter_event_mode(), OK);
+    assert_eq!(
+        i.directional_derivative(&[DY], &[Y], &[1.0]),
+        (OK, vec![-4.0])
+    );
+    // A parameter is no known; the Integer output no Real unknown.
+    assert_eq!(i.directional_derivative(&[DY], &[GAIN], &[1.0]).0, ERROR);
+    assert!(i.logged("only Real inputs and continuous states can"));
+}
+
+#[test]
+fn a_directional_derivative_outside_the_models_domain_is_discarded() {
+    // |y| > y_max: the lag's derivatives are discarded (testing::lag), and
+    // so is its Jacobian there; the importer's array stays as it was and
+    // the state machine where it was.
+    let i = L::new_me("dd-me-domain");
+    assert_eq!(i.set_real(&[YMAX], &[1.0]), OK);
+    i.init_me(0.0);
+    assert_eq!(i.set_continuous_states(&[2.0]), OK);
+    let (s, v) = i.directional_derivative(&[DY], &[Y], &[1.0]);
+    assert_eq!(s, DISCARD);
+    assert!(v[0].is_nan());
+    assert!(i.logged("the directional derivative at t = 0.0 discarded"));
+    assert_eq!(i.set_continuous_states(&[0.5]), OK);
+    assert_eq!(i.directional_derivative(&[DY], &[Y], &[1.0]).0, OK);
+}
+
+#[test]
+fn the_xml_says_which_models_provide_directional_derivatives() {
+    let xml = model_description_xml_of::<Lag>();
+    assert_eq!(
+        xml.matches("providesDirectionalDerivative=\"true\"")
+            .count(),
+        2
+    );
+    let xml = model_description_xml_of::<CsOnlyLag>();
+    assert_eq!(
+        xml.matches("providesDirectionalDerivative=\"false\"")
+            .count(),
+        1
+    );
+    assert_ne!(guid_of::<Lag>(), guid_of::<CsOnlyLag>());
 }

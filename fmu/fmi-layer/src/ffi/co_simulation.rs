@@ -3,26 +3,54 @@
 
 use super::*;
 
-/// fmi2GetDirectionalDerivative: not provided, see
+/// fmi2GetDirectionalDerivative, see
 /// [`Instance::get_directional_derivative`].
 ///
 /// # Safety
-/// `c` as for [`free_instance`]; the arrays are not read.
+/// `c` as for [`free_instance`]; `unknown` and `dv_unknown` are NULL or hold
+/// `n_unknown` elements (`dv_unknown` writable), `known` and `dv_known` are
+/// NULL or hold `n_known` elements.
 pub unsafe fn get_directional_derivative<S: Slave>(
     c: fmi2Component,
-    _unknown: *const fmi2ValueReference,
+    unknown: *const fmi2ValueReference,
     n_unknown: usize,
-    _known: *const fmi2ValueReference,
+    known: *const fmi2ValueReference,
     n_known: usize,
-    _dv_known: *const fmi2Real,
-    _dv_unknown: *mut fmi2Real,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
+    const CALL: Call = Call::GetDirectionalDerivative;
     let body = |i: &mut Instance<S>| {
-        i.trace(|| format!("fmi2GetDirectionalDerivative(nUnknown={n_unknown}, nKnown={n_known})"));
-        i.get_directional_derivative()
+        // SAFETY: per this function's contract.
+        let (unknowns, knowns, seeds, out) = unsafe {
+            (
+                input(unknown, n_unknown),
+                input(known, n_known),
+                input(dv_known, n_known),
+                output(dv_unknown, n_unknown),
+            )
+        };
+        i.trace(|| {
+            format!(
+                "fmi2GetDirectionalDerivative(vUnknown_ref={}, nUnknown={n_unknown}, \
+                 vKnown_ref={}, nKnown={n_known}, dvKnown={})",
+                list(unknowns),
+                list(knowns),
+                list(seeds)
+            )
+        });
+        match (unknowns, knowns, seeds, out) {
+            (Some(unknowns), Some(knowns), Some(seeds), Some(out)) => {
+                i.get_directional_derivative(unknowns, knowns, seeds, out)
+            }
+            (None, ..) => i.argument_error(CALL, "vUnknown_ref is NULL or misaligned"),
+            (_, None, ..) => i.argument_error(CALL, "vKnown_ref is NULL or misaligned"),
+            (_, _, None, _) => i.argument_error(CALL, "dvKnown is NULL or misaligned"),
+            (.., None) => i.argument_error(CALL, "dvUnknown is NULL or misaligned"),
+        }
     };
     // SAFETY: per this function's contract.
-    unsafe { with_instance::<S>(c, Call::GetDirectionalDerivative, body) }
+    unsafe { with_instance::<S>(c, CALL, body) }
 }
 
 /// fmi2SetRealInputDerivatives.

@@ -4,14 +4,136 @@
 use super::*;
 
 impl<S: Slave> Instance<S> {
-    /// fmi2GetDirectionalDerivative: not provided (the XML's
-    /// providesDirectionalDerivative is false); logs why and fails.
-    pub fn get_directional_derivative(&mut self) -> Status {
-        Self::status(self.run(Call::GetDirectionalDerivative, |_| {
-            Err(Fault::error(
-                "directional derivatives are not provided by this FMU \
-                 (providesDirectionalDerivative is false in modelDescription.xml)",
-            ))
+    /// Whether `v` (value reference `vr`) may be an unknown of
+    /// fmi2GetDirectionalDerivative in the current state (FMI 2.0.4,
+    /// section 2.1.9): a Real output (continuous, or discrete outside
+    /// Continuous-time mode) or a state derivative
+    /// (ModelStructure/Derivatives).
+    fn check_unknown(&self, vr: ValueReference) -> Outcome<()> {
+        let v = Self::lookup(vr, VarType::Real)?;
+        let output = v.causality == Causality::Output
+            && match v.variability {
+                Variability::Continuous => true,
+                Variability::Discrete => self.state != State::ContinuousTimeMode,
+                _ => false,
+            };
+        if output || v.derivative.is_some() {
+            return Ok(());
+        }
+        Err(Fault::error(format!(
+            "\"{}\" (value reference {vr}) cannot be an unknown: only Real outputs \
+             (ModelStructure/Outputs; discrete ones not in Continuous-time mode) and state \
+             derivatives (ModelStructure/Derivatives) can (FMI 2.0.4 section 2.1.9)",
+            v.name
+        )))
+    }
+
+    /// Whether value reference `vr` may be a known of
+    /// fmi2GetDirectionalDerivative in the current state (FMI 2.0.4,
+    /// section 2.1.9): a Real input, and in Model Exchange also a
+    /// continuous state.
+    fn check_known(&self, vr: ValueReference) -> Outcome<()> {
+        let v = Self::lookup(vr, VarType::Real)?;
+        if v.causality == Causality::Input {
+            return Ok(());
+        }
+        let model_exchange = self.interface == Interface::ModelExchange;
+        if model_exchange && crate::model_exchange::states(S::info()).any(|(_, x)| x == vr) {
+            return Ok(());
+        }
+        let allowed = if model_exchange {
+            "Real inputs and continuous states"
+        } else {
+            "Real inputs (the states are internal in Co-Simulation)"
+        };
+        Err(Fault::error(format!(
+            "\"{}\" (value reference {vr}) cannot be a known: only {allowed} can \
+             (FMI 2.0.4 section 2.1.9)",
+            v.name
+        )))
+    }
+
+    /// fmi2GetDirectionalDerivative: `dv_unknown = J dv_known`, J the
+    /// partial derivatives of the unknowns (Real outputs and state
+    /// derivatives) against the knowns (Real inputs, and in Model Exchange
+    /// the continuous states) at the current time, states and inputs, from
+    /// the model's [`Slave::directional_derivative`]. In Co-Simulation the
+    /// state is the one of the last communication point and the inputs the
+    /// ones set now: J is the feedthrough of the inputs to the outputs (and
+    /// derivatives) there. Not in Initialization mode (its unknowns are
+    /// the InitialUnknowns, its knowns the exact parameters too, which no
+    /// model of this layer differentiates): an error saying so. The seeds
+    /// must be finite; a non-finite result is a discard; `dv_unknown` is
+    /// written only on success.
+    pub fn get_directional_derivative(
+        &mut self,
+        unknown: &[ValueReference],
+        known: &[ValueReference],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Status {
+        Self::status(self.run(Call::GetDirectionalDerivative, |i| {
+            if !S::PROVIDES_DIRECTIONAL_DERIVATIVE {
+                return Err(Fault::error(
+                    "directional derivatives are not provided by this FMU \
+                     (providesDirectionalDerivative is false in modelDescription.xml)",
+                ));
+            }
+            same_len("dvKnown", known.len(), dv_known.len())?;
+            same_len("dvUnknown", unknown.len(), dv_unknown.len())?;
+            if i.state == State::InitializationMode {
+                return Err(Fault::error(
+                    "directional derivatives are not provided in Initialization mode \
+                     (of the InitialUnknowns against the parameters); \
+                     call it after fmi2ExitInitializationMode",
+                ));
+            }
+            for &vr in unknown {
+                i.check_unknown(vr)?;
+            }
+            for &vr in known {
+                i.check_known(vr)?;
+            }
+            if let Some(k) = dv_known.iter().position(|x| !x.is_finite()) {
+                return Err(Fault::error(format!(
+                    "dvKnown[{k}] = {:?} rejected: not a finite number",
+                    dv_known[k]
+                )));
+            }
+            if unknown.is_empty() {
+                return Ok(());
+            }
+            let t = i.time;
+            let model = i.slave.as_mut().ok_or_else(|| {
+                Fault::error(
+                    "no model: the instance failed before fmi2ExitInitializationMode built it",
+                )
+            })?;
+            let mut scratch = std::mem::take(&mut i.scratch);
+            scratch.clear();
+            scratch.resize(unknown.len(), 0.0);
+            let result = model
+                .directional_derivative(&i.values, t, known, dv_known, unknown, &mut scratch)
+                .map_err(|e| match e {
+                    StepError::Discard(m) => Fault::discard(format!(
+                        "the directional derivative at t = {t:?} discarded: {m}"
+                    )),
+                    StepError::Error(m) => Fault::error(format!(
+                        "the directional derivative at t = {t:?} failed: {m}"
+                    )),
+                })
+                .and_then(|()| match scratch.iter().position(|x| !x.is_finite()) {
+                    Some(k) => Err(Fault::discard(format!(
+                        "dvUnknown[{k}] = {:?} at t = {t:?} is not a finite number",
+                        scratch[k]
+                    ))),
+                    None => Ok(()),
+                });
+            if result.is_ok() {
+                dv_unknown.copy_from_slice(&scratch);
+            }
+            i.scratch = scratch;
+            result
         }))
     }
 

@@ -336,6 +336,31 @@ impl<S: Slave> Inst<S> {
         // SAFETY: the layer returns a static NUL-terminated string or NULL.
         (s, unsafe { lossy(x) })
     }
+    /// fmi2GetDirectionalDerivative of `unknown` against `known` with seeds
+    /// `seed`, into a fresh array (filled with NaN first, so that an
+    /// unwritten element shows).
+    pub fn directional_derivative(
+        &self,
+        unknown: &[u32],
+        known: &[u32],
+        seed: &[f64],
+    ) -> (fmi2Status, Vec<f64>) {
+        assert_eq!(known.len(), seed.len(), "one seed per known");
+        let mut v = vec![f64::NAN; unknown.len()];
+        // SAFETY: arrays of the lengths passed.
+        let s = unsafe {
+            ffi::get_directional_derivative::<S>(
+                self.c,
+                unknown.as_ptr(),
+                unknown.len(),
+                known.as_ptr(),
+                known.len(),
+                seed.as_ptr(),
+                v.as_mut_ptr(),
+            )
+        };
+        (s, v)
+    }
     pub fn input_derivatives(&self, vr: &[u32], order: &[i32], v: &[f64]) -> fmi2Status {
         // SAFETY: arrays of vr.len() elements.
         unsafe {

@@ -22,6 +22,11 @@
 //! `strict`), the model's domain. In Model Exchange `steps` stays 0 and
 //! `max_steps` is not used (the integrator's steps are the importer's), and
 //! the input derivatives of Co-Simulation do not exist.
+//!
+//! It provides directional derivatives from its analytic Jacobian: with
+//! dy = (u - y) / T and ky = k y, d(dy)/du = 1/T, d(dy)/dy = -1/T,
+//! d(ky)/dy = k, d(y)/dy = 1 and every other partial 0 (the knowns are u,
+//! and in Model Exchange the state y).
 
 use crate::model_exchange::{ModelExchange, ModelExchangeHooks};
 use crate::slave::{Slave, StepError, Values};
@@ -148,6 +153,47 @@ impl Slave for Lag {
     fn check_real(vr: ValueReference, value: f64) -> Result<(), String> {
         if vr == LagVar::Gain.vr() && value == 0.0 {
             return Err("gain must not be zero".into());
+        }
+        Ok(())
+    }
+
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
+
+    fn directional_derivative(
+        &mut self,
+        values: &Values,
+        _t: f64,
+        known: &[ValueReference],
+        dv_known: &[f64],
+        unknown: &[ValueReference],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), StepError> {
+        self.check_domain(values)?;
+        let t = values.real(LagVar::TimeConstant.vr());
+        let k = values.real(LagVar::Gain.vr());
+        // The seeds on u and on y (a known listed twice adds up).
+        let (mut du, mut dy) = (0.0, 0.0);
+        for (&vr, &d) in known.iter().zip(dv_known) {
+            if vr == LagVar::U.vr() {
+                du += d;
+            } else if vr == LagVar::Y.vr() {
+                dy += d;
+            } else {
+                return Err(StepError::Error(format!("{vr} is not a known of the lag")));
+            }
+        }
+        for (&vr, out) in unknown.iter().zip(dv_unknown) {
+            *out = if vr == LagVar::Y.vr() {
+                dy
+            } else if vr == LagVar::Dy.vr() {
+                (du - dy) / t
+            } else if vr == LagVar::Ky.vr() {
+                k * dy
+            } else {
+                return Err(StepError::Error(format!(
+                    "{vr} is not an unknown of the lag"
+                )));
+            };
         }
         Ok(())
     }
