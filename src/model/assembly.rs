@@ -25,60 +25,72 @@ use super::inputs::Inputs;
 use super::kinematics;
 use super::layout::{Layout, NH};
 use super::lighthill::trailing_edge_force;
+use super::real::{Real, lit};
 use super::servo::{ServoState, servo};
 use super::tail::JointDrive;
 use super::workspace::{LinkKinematics, Recorded, Workspace};
 
 impl Dynamics<'_> {
-    /// Builds M and rhs at (t, y); leaves theta, dtheta (actual), references
-    /// and servo states in the workspace. Returns the inputs used.
+    /// Builds M and rhs at (t, y) ([`assemble`]) with the inputs at t.
+    /// Returns the inputs used.
     pub(super) fn assemble(&mut self, t: f64, y: &[f64]) -> Result<Inputs, ModelError> {
-        let body = self.body;
-        let p = &body.params;
         let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
-        let ws = &mut *self.ws;
-        // The workspace is overwritten from here on: until this evaluation
-        // succeeds, no memo may answer for it.
-        ws.memo.invalidate();
-
-        let eta = Vector6::from_column_slice(&y[Layout::ETA..Layout::ETA + 6]);
-        let nu = if p.clamped {
-            Vector6::zeros()
-        } else {
-            Vector6::from_column_slice(&y[Layout::NU..Layout::NU + 6])
-        };
-        let flow = if p.clamped {
-            Vector3::new(p.flow_speed, 0.0, 0.0)
-        } else {
-            Vector3::zeros()
-        };
-        let mut nu_r = nu;
-        nu_r[0] += flow[0];
-
-        joint_angles(body, &inputs, y, ws);
-        link_kinematics(body, ws);
-        let head = head_terms(body, &inputs, &eta, &nu, &nu_r, ws);
-        let mut recorded = Recorded {
-            drag: -head.tau_d[0],
-            drag_power: -head.tau_d.dot(&nu_r),
-            ..Recorded::default()
-        };
-        let composite = tip_to_base(body, &nu, &flow, ws, &mut recorded);
-        mass_matrix_and_rhs(body, &inputs, &head, &composite, self.command, ws);
-
-        recorded.last_link_direction = ws.links[body.tail.len() - 1].e;
-        ws.recorded = recorded;
+        assemble(self.body, &inputs, self.command, y, self.ws);
         Ok(inputs)
     }
 }
 
+/// Builds M and rhs at state `y` for `inputs` (and the held servo
+/// `command`, if any), in any scalar `S`; leaves theta, dtheta (actual),
+/// references and servo states in the workspace.
+pub(super) fn assemble<S: Real>(
+    body: &Body,
+    inputs: &Inputs<S>,
+    command: Option<&[f64]>,
+    y: &[S],
+    ws: &mut Workspace<S>,
+) {
+    let p = &body.params;
+    // The workspace is overwritten from here on: until this evaluation
+    // succeeds, no memo may answer for it.
+    ws.memo.invalidate();
+
+    let eta = Vector6::from_column_slice(&y[Layout::ETA..Layout::ETA + 6]);
+    let nu = if p.clamped {
+        Vector6::zeros()
+    } else {
+        Vector6::from_column_slice(&y[Layout::NU..Layout::NU + 6])
+    };
+    let flow = if p.clamped {
+        Vector3::new(lit(p.flow_speed), S::zero(), S::zero())
+    } else {
+        Vector3::zeros()
+    };
+    let mut nu_r = nu;
+    nu_r[0] += flow[0];
+
+    joint_angles(body, inputs, y, ws);
+    link_kinematics(body, ws);
+    let head = head_terms(body, inputs, &eta, &nu, &nu_r, ws);
+    let mut recorded = Recorded {
+        drag: -head.tau_d[0],
+        drag_power: -head.tau_d.dot(&nu_r),
+        ..Recorded::default()
+    };
+    let composite = tip_to_base(body, &nu, &flow, ws, &mut recorded);
+    mass_matrix_and_rhs(body, inputs, &head, &composite, command, ws);
+
+    recorded.last_link_direction = ws.links[body.tail.len() - 1].e;
+    ws.recorded = recorded;
+}
+
 /// The joint references at the phase in y; the joints' actual angles and
 /// rates, which with ideal servos are the references.
-fn joint_angles(body: &Body, inputs: &Inputs, y: &[f64], ws: &mut Workspace) {
+fn joint_angles<S: Real>(body: &Body, inputs: &Inputs<S>, y: &[S], ws: &mut Workspace<S>) {
     let n = body.tail.len();
     let layout = Layout { n };
     let phase = y[layout.phase()];
-    let omega_wave = 2.0 * std::f64::consts::PI * inputs.tbf;
+    let omega_wave = lit::<S>(2.0 * std::f64::consts::PI) * inputs.tbf;
     joint_references(body, inputs, phase, omega_wave, ws);
     for i in 0..n {
         if body.params.ideal_servo && body.tail.links[i].is_servo() {
@@ -97,18 +109,18 @@ fn joint_angles(body: &Body, inputs: &Inputs, y: &[f64], ws: &mut Workspace) {
 /// velocity relative to the head p_dot_{i+1} = p_dot_i + L_i Omega_i n_i and
 /// bias acceleration p_ddot_{i+1} = p_ddot_i - L_i Omega_i^2 e_i, from the
 /// tail root p_1 = (-a, 0, 0).
-fn link_kinematics(body: &Body, ws: &mut Workspace) {
-    let mut beta = 0.0;
-    let mut omega_rel = 0.0;
-    let mut joint = Vector3::new(-body.head.a, 0.0, 0.0);
+fn link_kinematics<S: Real>(body: &Body, ws: &mut Workspace<S>) {
+    let mut beta = S::zero();
+    let mut omega_rel = S::zero();
+    let mut joint = Vector3::new(lit(-body.head.a), S::zero(), S::zero());
     let mut joint_dot = Vector3::zeros();
     let mut joint_ddot = Vector3::zeros();
     for i in 0..body.tail.len() {
         beta += ws.theta[i];
         omega_rel += ws.dtheta[i];
         let (s, c) = beta.sin_cos();
-        let e = Vector3::new(-c, -s, 0.0);
-        let nrm = Vector3::new(s, -c, 0.0);
+        let e = Vector3::new(-c, -s, S::zero());
+        let nrm = Vector3::new(s, -c, S::zero());
         ws.links[i] = LinkKinematics {
             p: joint,
             p_dot: joint_dot,
@@ -117,7 +129,7 @@ fn link_kinematics(body: &Body, ws: &mut Workspace) {
             n: nrm,
             omega_rel,
         };
-        let l = body.tail.links[i].length;
+        let l = lit::<S>(body.tail.links[i].length);
         // p_{i+1} = p_i + L e_i; relative velocity and bias acceleration.
         joint += e * l;
         joint_dot += nrm * (omega_rel * l);
@@ -126,35 +138,35 @@ fn link_kinematics(body: &Body, ws: &mut Workspace) {
 }
 
 /// The head's block of M and of rhs, and its drag.
-struct HeadTerms {
+struct HeadTerms<S> {
     /// M_RB + M_A (Fossen eq. 6.3).
-    mass: Matrix6<f64>,
+    mass: Matrix6<S>,
     /// -C_RB(nu) nu - C_A(nu_r) nu_r + tau_D(nu_r) - g(eta).
-    rhs: Vector6<f64>,
+    rhs: Vector6<S>,
     /// tau_D(nu_r), the head's damping and drag.
-    tau_d: Vector6<f64>,
+    tau_d: Vector6<S>,
 }
 
 /// Fossen's rigid body with added mass, drag and restoring forces
 /// (Fossen 2021, eq. 6.3); leaves the Euler angles' sines and cosines in
 /// the workspace.
-fn head_terms(
+fn head_terms<S: Real>(
     body: &Body,
-    inputs: &Inputs,
-    eta: &Vector6<f64>,
-    nu: &Vector6<f64>,
-    nu_r: &Vector6<f64>,
-    ws: &mut Workspace,
-) -> HeadTerms {
+    inputs: &Inputs<S>,
+    eta: &Vector6<S>,
+    nu: &Vector6<S>,
+    nu_r: &Vector6<S>,
+    ws: &mut Workspace<S>,
+) -> HeadTerms<S> {
     let p = &body.params;
-    let m_head = body.head.mass + inputs.ballast;
-    let m_rb = head::rigid_body_mass(m_head, &body.head.r_g, &body.head.inertia);
-    let m_a = body.head.added_mass;
+    let m_head = lit::<S>(body.head.mass) + inputs.ballast;
+    let m_rb = head::rigid_body_mass(m_head, &body.head.r_g.map(lit), &body.head.inertia.map(lit));
+    let m_a = body.head.added_mass.map(lit::<S>);
     let c_rb = head::coriolis_force(&m_rb, nu);
     let c_a = head::coriolis_force(&m_a, nu_r);
     let tau_d = drag::head_drag(&body.head.drag, nu_r);
-    let weight = m_head * p.gravity;
-    let buoyancy = p.water_density * p.gravity * body.head.volume;
+    let weight = m_head * lit::<S>(p.gravity);
+    let buoyancy = lit::<S>(p.water_density * p.gravity * body.head.volume);
     ws.euler = kinematics::EulerTrig::new(eta[3], eta[4], eta[5]);
     let g = gvect_of(weight, buoyancy, &ws.euler, &body.head.r_g, &body.head.r_b);
     HeadTerms {
@@ -165,11 +177,11 @@ fn head_terms(
 }
 
 /// The composite sums at the tail root, about the head origin O.
-struct Composite {
+struct Composite<S> {
     /// Lambda^c_1 = sum_k X_k^T (Lambda_k + Lambda^A_k) X_k.
-    inertia: Matrix6<f64>,
+    inertia: Matrix6<S>,
     /// W^c_1 = sum_k X_k^T (W_k - B_k).
-    wrench: Vector6<f64>,
+    wrench: Vector6<S>,
 }
 
 /// Composite inertia and wrench of links i..n about the head origin O (tip
@@ -178,20 +190,20 @@ struct Composite {
 /// p_k (see [`LinkKinematics`] and the model's doc). On the way, column i of
 /// the head rows of M goes to `ws.joint_force[i]` and joint i's row of rhs
 /// to `ws.rhs`; the drag, the shed power and the trailing edge are recorded.
-fn tip_to_base(
+fn tip_to_base<S: Real>(
     body: &Body,
-    nu: &Vector6<f64>,
-    flow: &Vector3<f64>,
-    ws: &mut Workspace,
-    recorded: &mut Recorded,
-) -> Composite {
+    nu: &Vector6<S>,
+    flow: &Vector3<S>,
+    ws: &mut Workspace<S>,
+    recorded: &mut Recorded<S>,
+) -> Composite<S> {
     let p = &body.params;
     let n = body.tail.len();
     let z = Vector3::z();
     let v0 = nu.fixed_rows::<3>(0).into_owned();
     let w0 = nu.fixed_rows::<3>(3).into_owned();
-    let mut lambda_c = Matrix6::<f64>::zeros();
-    let mut wrench_c = Vector6::<f64>::zeros();
+    let mut lambda_c = Matrix6::<S>::zeros();
+    let mut wrench_c = Vector6::<S>::zeros();
     for i in (0..n).rev() {
         let k = ws.links[i];
         let link = body.tail.links[i];
@@ -204,15 +216,16 @@ fn tip_to_base(
         let alpha_bias = w0.cross(&(z * k.omega_rel));
 
         // Rigid link: uniform rod, centre c = (L/2) e from the joint.
-        let cvec = k.e * (0.5 * link.length);
+        let mass = lit::<S>(link.mass);
+        let cvec = k.e * lit::<S>(0.5 * link.length);
         let i_rod = (Matrix3::identity() - k.e * k.e.transpose())
-            * (link.mass * link.length * link.length / 12.0);
+            * lit::<S>(link.mass * link.length * link.length / 12.0);
         let sc = kinematics::smtrx(&cvec);
-        let i_p = i_rod - sc * sc * link.mass;
+        let i_p = i_rod - sc * sc * mass;
         let f_rigid =
-            (a_bias + alpha_bias.cross(&cvec) + omega_i.cross(&omega_i.cross(&cvec))) * link.mass;
+            (a_bias + alpha_bias.cross(&cvec) + omega_i.cross(&omega_i.cross(&cvec))) * mass;
         let t_rigid =
-            i_p * alpha_bias + cvec.cross(&a_bias) * link.mass + omega_i.cross(&(i_p * omega_i));
+            i_p * alpha_bias + cvec.cross(&a_bias) * mass + omega_i.cross(&(i_p * omega_i));
 
         // Water carried by the link (Kirchhoff per link, relative velocity).
         let nn = k.n;
@@ -222,20 +235,20 @@ fn tip_to_base(
 
         // Cross-flow drag along the link (normal velocity w0 + s Omega_z).
         let (d0, slope) = body.tail.depth[i];
-        let mut f_drag = 0.0;
-        let mut m_drag = 0.0;
+        let mut f_drag = S::zero();
+        let mut m_drag = S::zero();
         for (node, weight) in GAUSS6 {
             let s = 0.5 * link.length * (1.0 + node);
             let ds = 0.5 * link.length * weight;
-            let w_s = w_n + s * omega_z;
+            let w_s = w_n + omega_z * lit::<S>(s);
             let f = drag::cross_flow_per_length(
                 p.water_density,
                 p.tail_drag_coefficient,
                 d0 + slope * s,
                 w_s,
-            ) * ds;
+            ) * lit::<S>(ds);
             f_drag += f;
-            m_drag += f * s;
+            m_drag += f * lit::<S>(s);
             recorded.drag_power -= f * w_s;
         }
         let mut wrench_f = nn * f_drag;
@@ -244,7 +257,7 @@ fn tip_to_base(
 
         // Trailing edge: Lighthill's shed-momentum term on the last link.
         if i + 1 == n {
-            let r_te = k.e * link.length;
+            let r_te = k.e * lit::<S>(link.length);
             let v_te = v_rel + omega_i.cross(&r_te);
             let tau = -k.e;
             let f_te = trailing_edge_force(body.tail.te_virtual_mass, &v_te, &tau, &nn);
@@ -263,19 +276,19 @@ fn tip_to_base(
         // [mu0 n n^T, mu1 n z^T; mu1 z n^T, mu2 z z^T] about p is
         // mu0 a a^T + mu1 (a b^T + b a^T) + mu2 b b^T with a = [n; 0],
         // b = [0; z]; X^T maps a to [n; p x n] and b to itself.
-        lambda_c += head::rigid_body_mass(link.mass, &(k.p + cvec), &i_rod);
+        lambda_c += head::rigid_body_mass(mass, &(k.p + cvec), &i_rod);
         let pxn = k.p.cross(&nn);
         let a = [nn.x, nn.y, nn.z, pxn.x, pxn.y, pxn.z];
         for c in 0..6 {
             for r in 0..6 {
-                lambda_c[(r, c)] += am.mu0 * a[r] * a[c];
+                lambda_c[(r, c)] += lit::<S>(am.mu0) * a[r] * a[c];
             }
         }
         for r in 0..6 {
-            lambda_c[(r, 5)] += am.mu1 * a[r];
-            lambda_c[(5, r)] += am.mu1 * a[r];
+            lambda_c[(r, 5)] += lit::<S>(am.mu1) * a[r];
+            lambda_c[(5, r)] += lit::<S>(am.mu1) * a[r];
         }
-        lambda_c[(5, 5)] += am.mu2;
+        lambda_c[(5, 5)] += lit::<S>(am.mu2);
 
         // Link i's applied minus bias wrench, moment moved from p to O:
         // X^T [f; m] = [f; m + p x f].
@@ -307,13 +320,13 @@ fn tip_to_base(
 /// rotor inertia the diagonal (a passive joint's spring and damper torque
 /// joins rhs instead). Each servo is commanded with the held
 /// `command` if there is one, else with the continuous reference.
-fn mass_matrix_and_rhs(
+fn mass_matrix_and_rhs<S: Real>(
     body: &Body,
-    inputs: &Inputs,
-    head: &HeadTerms,
-    composite: &Composite,
+    inputs: &Inputs<S>,
+    head: &HeadTerms<S>,
+    composite: &Composite<S>,
     command: Option<&[f64]>,
-    ws: &mut Workspace,
+    ws: &mut Workspace<S>,
 ) {
     let p = &body.params;
     let n = body.tail.len();
@@ -342,7 +355,7 @@ fn mass_matrix_and_rhs(
     // passive joint's spring and damper act instead.
     for i in 0..n {
         if let JointDrive::Passive { stiffness, damping } = body.tail.links[i].drive {
-            let torque = -stiffness * ws.theta[i] - damping * ws.dtheta[i];
+            let torque = lit::<S>(-stiffness) * ws.theta[i] - lit::<S>(damping) * ws.dtheta[i];
             ws.servo[i] = ServoState {
                 torque,
                 shaft_power: torque * ws.dtheta[i],
@@ -351,9 +364,9 @@ fn mass_matrix_and_rhs(
             ws.rhs[NH + i] += torque;
             continue;
         }
-        ws.mass[(NH + i, NH + i)] += p.servo.rotor_inertia;
+        ws.mass[(NH + i, NH + i)] += lit::<S>(p.servo.rotor_inertia);
         if !p.ideal_servo {
-            let theta_cmd = command.map_or(ws.theta_ref[i], |c| c[i]);
+            let theta_cmd = command.map_or(ws.theta_ref[i], |c| lit(c[i]));
             ws.servo[i] = servo(
                 &p.servo,
                 inputs.servo_voltage,

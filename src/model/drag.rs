@@ -17,6 +17,8 @@
 
 use nalgebra::Vector6;
 
+use super::real::{Real, lit};
+
 /// Parameters of the head's resistive drag.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HeadDrag {
@@ -75,38 +77,38 @@ pub struct HeadDrag {
 /// `int t^k sqrt(1 - t^2) dt` has closed forms. (A fixed Gauss-Legendre rule
 /// converges slowly here: the sqrt endpoint behaviour and the |.| kink give
 /// 8 points 0.09 % error in pure sway and 0.4 % in pure yaw.) No allocation.
-pub fn head_drag(p: &HeadDrag, nu_r: &Vector6<f64>) -> Vector6<f64> {
+pub fn head_drag<S: Real>(p: &HeadDrag, nu_r: &Vector6<S>) -> Vector6<S> {
     let [u, v, w, pr, q, r] = [nu_r[0], nu_r[1], nu_r[2], nu_r[3], nu_r[4], nu_r[5]];
     let half_rho_cdc = 0.5 * p.rho * p.cd_cross;
 
-    let surge = -0.5 * p.rho * p.cd * (std::f64::consts::PI * p.b * p.b) * u.abs() * u;
+    let surge = lit::<S>(-0.5 * p.rho * p.cd * (std::f64::consts::PI * p.b * p.b)) * u.abs() * u;
 
     // Sway and yaw: normal velocity v + x r = alpha + beta t, x = a t.
-    let (fy, gy) = signed_square_moments(v, p.a * r);
-    let sway = -half_rho_cdc * 2.0 * p.a * p.b * fy;
-    let yaw = -half_rho_cdc * 2.0 * p.a * p.a * p.b * gy;
+    let (fy, gy) = signed_square_moments(v, r * lit(p.a));
+    let sway = lit::<S>(-half_rho_cdc * 2.0 * p.a * p.b) * fy;
+    let yaw = lit::<S>(-half_rho_cdc * 2.0 * p.a * p.a * p.b) * gy;
 
     // Heave and pitch: normal velocity w - x q = alpha + beta t.
-    let (fz, gz) = signed_square_moments(w, -p.a * q);
-    let heave = -half_rho_cdc * 2.0 * p.a * p.b * fz;
-    let pitch = half_rho_cdc * 2.0 * p.a * p.a * p.b * gz;
+    let (fz, gz) = signed_square_moments(w, q * lit(-p.a));
+    let heave = lit::<S>(-half_rho_cdc * 2.0 * p.a * p.b) * fz;
+    let pitch = lit::<S>(half_rho_cdc * 2.0 * p.a * p.a * p.b) * gz;
 
-    let quadratic = Vector6::new(surge, sway, heave, 0.0, pitch, yaw);
+    let quadratic = Vector6::new(surge, sway, heave, S::zero(), pitch, yaw);
     let linear = Vector6::new(
-        p.linear[0] * u,
-        p.linear[1] * v,
-        p.linear[2] * w,
-        p.linear[3] * pr,
-        p.linear[4] * q,
-        p.linear[5] * r,
+        lit::<S>(p.linear[0]) * u,
+        lit::<S>(p.linear[1]) * v,
+        lit::<S>(p.linear[2]) * w,
+        lit::<S>(p.linear[3]) * pr,
+        lit::<S>(p.linear[4]) * q,
+        lit::<S>(p.linear[5]) * r,
     );
     quadratic - linear
 }
 
 /// Cross-flow drag per unit length on a strip of depth `depth` moving with
 /// normal velocity w: f = -(1/2) rho Cd_c depth |w| w [N/m].
-pub fn cross_flow_per_length(rho: f64, cd_c: f64, depth: f64, w: f64) -> f64 {
-    -0.5 * rho * cd_c * depth * w.abs() * w
+pub fn cross_flow_per_length<S: Real>(rho: f64, cd_c: f64, depth: f64, w: S) -> S {
+    lit::<S>(-0.5 * rho * cd_c * depth) * w.abs() * w
 }
 
 /// The moments `I_k = int_{t1}^{t2} t^k sqrt(1 - t^2) dt`, k = 0..3, for
@@ -131,31 +133,31 @@ fn sqrt_weight_moments(t1: f64, t2: f64) -> [f64; 4] {
 ///
 /// At t = +-1 (s = 0, asin t = +-pi/2) the closed values
 /// \[+-pi/4, 0, +-pi/16, 0\] are returned without calling asin and sqrt.
-fn sqrt_weight_antiderivatives(t: f64) -> [f64; 4] {
-    if t == 1.0 {
+fn sqrt_weight_antiderivatives<S: Real>(t: S) -> [S; 4] {
+    if t.re() == 1.0 {
         return [
-            0.5 * std::f64::consts::FRAC_PI_2,
-            0.0,
-            std::f64::consts::FRAC_PI_2 / 8.0,
-            0.0,
+            lit(0.5 * std::f64::consts::FRAC_PI_2),
+            S::zero(),
+            lit(std::f64::consts::FRAC_PI_2 / 8.0),
+            S::zero(),
         ];
     }
-    if t == -1.0 {
+    if t.re() == -1.0 {
         return [
-            -0.5 * std::f64::consts::FRAC_PI_2,
-            0.0,
-            -std::f64::consts::FRAC_PI_2 / 8.0,
-            0.0,
+            lit(-0.5 * std::f64::consts::FRAC_PI_2),
+            S::zero(),
+            lit(-std::f64::consts::FRAC_PI_2 / 8.0),
+            S::zero(),
         ];
     }
-    let s = (1.0 - t * t).max(0.0).sqrt();
+    let s = (lit::<S>(1.0) - t * t).max(S::zero()).sqrt();
     let s3 = s * s * s;
     let asin = t.asin();
     [
-        0.5 * (t * s + asin),
-        -s3 / 3.0,
-        (asin - t * s * (1.0 - 2.0 * t * t)) / 8.0,
-        -s3 / 3.0 + s3 * s * s / 5.0,
+        lit::<S>(0.5) * (t * s + asin),
+        -s3 / lit(3.0),
+        (asin - t * s * (lit::<S>(1.0) - lit::<S>(2.0) * t * t)) / lit(8.0),
+        -s3 / lit(3.0) + s3 * s * s / lit(5.0),
     ]
 }
 
@@ -166,28 +168,29 @@ fn sqrt_weight_antiderivatives(t: f64) -> [f64; 4] {
 /// The integrand changes sign at t* = -alpha / beta; on each side of t*
 /// (clipped to [-1, 1]) it is `sign * (alpha^2 + 2 alpha beta t + beta^2 t^2)`
 /// times the weight, integrated exactly with [`sqrt_weight_antiderivatives`].
-fn signed_square_moments(alpha: f64, beta: f64) -> (f64, f64) {
-    let split = if beta != 0.0 {
-        (-alpha / beta).clamp(-1.0, 1.0)
+fn signed_square_moments<S: Real>(alpha: S, beta: S) -> (S, S) {
+    let (minus_one, one) = (lit::<S>(-1.0), lit::<S>(1.0));
+    let split = if beta.re() != 0.0 {
+        (-alpha / beta).clamp(minus_one, one)
     } else {
-        -1.0
+        minus_one
     };
-    let mut f = 0.0;
-    let mut g = 0.0;
+    let mut f = S::zero();
+    let mut g = S::zero();
     // The antiderivatives at -1, t* and 1, each evaluated once.
-    let f_lo = sqrt_weight_antiderivatives(-1.0);
+    let f_lo = sqrt_weight_antiderivatives(minus_one);
     let f_split = sqrt_weight_antiderivatives(split);
-    let f_hi = sqrt_weight_antiderivatives(1.0);
+    let f_hi = sqrt_weight_antiderivatives(one);
     for (t1, t2, a1, a2) in [
-        (-1.0, split, &f_lo, &f_split),
-        (split, 1.0, &f_split, &f_hi),
+        (minus_one, split, &f_lo, &f_split),
+        (split, one, &f_split, &f_hi),
     ] {
-        if t2 <= t1 {
+        if t2.re() <= t1.re() {
             continue;
         }
-        let sign = (alpha + beta * 0.5 * (t1 + t2)).signum();
+        let sign = (alpha + beta * lit(0.5) * (t1 + t2)).signum();
         let [i0, i1, i2, i3] = [a2[0] - a1[0], a2[1] - a1[1], a2[2] - a1[2], a2[3] - a1[3]];
-        let (c0, c1, c2) = (alpha * alpha, 2.0 * alpha * beta, beta * beta);
+        let (c0, c1, c2) = (alpha * alpha, lit::<S>(2.0) * alpha * beta, beta * beta);
         f += sign * (c0 * i0 + c1 * i1 + c2 * i2);
         g += sign * (c0 * i1 + c1 * i2 + c2 * i3);
     }
@@ -360,7 +363,7 @@ mod tests {
             assert!(power < 0.0, "nu {nu} gives power {power}");
         }
         // Zero velocity, zero drag.
-        assert_eq!(head_drag(&p, &Vector6::zeros()), Vector6::zeros());
+        assert_eq!(head_drag(&p, &Vector6::<f64>::zeros()), Vector6::zeros());
     }
 
     #[test]

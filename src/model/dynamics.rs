@@ -5,6 +5,7 @@
 
 use nalgebra::Vector6;
 
+use super::assembly::assemble;
 use super::body::Body;
 use super::error::ModelError;
 use super::inputs::Inputs;
@@ -13,6 +14,7 @@ use super::kinematics;
 use super::layout::{Layout, NH};
 use super::linalg::solve_spd;
 use super::outputs::Outputs;
+use super::real::{Real, lit};
 use super::record::record_outputs;
 use super::wave::{BodyWave, fit_joints};
 use super::workspace::Workspace;
@@ -29,37 +31,40 @@ const STEERING_SIGN: f64 = -1.0;
 /// The wave module fits the links to the wave in the (xi, h) plane, where xi
 /// runs tailward (-x) and h to starboard (+y): counter-clockwise there is a
 /// rotation about -z, so a joint angle about +z is minus the fitted angle.
-pub(super) fn joint_references(
+pub(super) fn joint_references<S: Real>(
     body: &Body,
-    inputs: &Inputs,
-    phase: f64,
-    omega: f64,
-    ws: &mut Workspace,
+    inputs: &Inputs<S>,
+    phase: S,
+    omega: S,
+    ws: &mut Workspace<S>,
 ) {
     let p = &body.params;
     let wave = BodyWave {
         c1: p.c1,
         c2: p.c2,
         amplitude: inputs.amplitude_scale,
-        wavenumber: 2.0 * std::f64::consts::PI / inputs.wavelength,
+        wavenumber: lit::<S>(2.0 * std::f64::consts::PI) / inputs.wavelength,
     };
-    // RK4's second and third stages share the phase: fit once.
-    let key = [
-        phase.to_bits(),
-        wave.c1.to_bits(),
-        wave.c2.to_bits(),
-        wave.amplitude.to_bits(),
-        wave.wavenumber.to_bits(),
-    ];
-    if ws.wave_key != Some(key) {
+    // RK4's second and third stages share the phase: fit once (in f64;
+    // dual numbers are never cached, their key is None).
+    let key = (|| {
+        Some([
+            phase.bits()?,
+            wave.c1.to_bits(),
+            wave.c2.to_bits(),
+            wave.amplitude.bits()?,
+            wave.wavenumber.bits()?,
+        ])
+    })();
+    if key.is_none() || ws.wave_key != key {
         fit_joints(&wave, &body.lengths, phase, &mut ws.wave_refs);
-        ws.wave_key = Some(key);
+        ws.wave_key = key;
     }
     for (i, r) in ws.wave_refs.iter().enumerate() {
         let offset = if i == 0 {
-            STEERING_SIGN * inputs.tail_offset
+            inputs.tail_offset * lit::<S>(STEERING_SIGN)
         } else {
-            0.0
+            S::zero()
         };
         ws.theta_ref[i] = -r.angle + offset;
         ws.dtheta[i] = -r.d_angle * omega;
@@ -126,47 +131,68 @@ impl OdeSystem for Dynamics<'_> {
             return Ok(());
         }
         self.ws.evaluations += 1;
-        let inputs = self.assemble(t, y)?;
-        let body = self.body;
-        let p = &body.params;
-        let n = body.tail.len();
-        let layout = Layout { n };
-        let dof = NH + n;
-        let ws = &mut *self.ws;
-
-        eliminate_prescribed(body, dof, ws);
-
-        // Solve M u_dot = rhs by Cholesky (M is symmetric positive definite).
-        if !solve_spd(&mut ws.mass, &ws.rhs, &mut ws.udot) {
-            return Err(ModelError::SingularMassMatrix { time: t });
-        }
-
-        // eta_dot = J(eta) nu (the Euler angles' sines and cosines are those of
-        // `assemble`, from the same y).
-        if p.clamped {
-            dy[0..12].fill(0.0);
-        } else {
-            let nu = Vector6::from_column_slice(&y[6..12]);
-            let eta_dot = kinematics::eta_dot_of(&ws.euler, &nu)
-                .ok_or(ModelError::PitchSingularity { time: t })?;
-            dy[0..6].copy_from_slice(eta_dot.as_slice());
-            dy[6..12].copy_from_slice(&ws.udot.as_slice()[0..6]);
-        }
-        for i in 0..n {
-            dy[Layout::THETA + i] = ws.dtheta[i];
-            dy[layout.dtheta() + i] = ws.udot[NH + i];
-        }
-        dy[layout.phase()] = 2.0 * std::f64::consts::PI * inputs.tbf;
-        if dy.iter().any(|v| !v.is_finite()) {
-            return Err(ModelError::NonFinite { time: t });
-        }
-        ws.memo.set(&inputs, y, dy);
-
-        if let Some(rec) = self.record.as_deref_mut() {
-            record_outputs(body, ws, t, y, rec);
-        }
+        let record = self.record.as_deref_mut();
+        evaluate(self.body, &inputs, self.command, t, y, dy, self.ws, record)?;
+        self.ws.memo.set(&inputs, y, dy);
         Ok(())
     }
+}
+
+/// The right-hand side dy = f(y, inputs) at time `t` (which only labels
+/// the outputs and the errors: the dynamics are autonomous) in any scalar
+/// `S`, and the outputs into `record` if given: M and rhs assembled
+/// ([`assemble`]), the prescribed coordinates eliminated, M u_dot = rhs
+/// solved by Cholesky, the pose rates eta_dot = J(eta) nu and the phase
+/// rate 2 pi tbf. Errors: the singular mass matrix, the pitch singularity,
+/// a value that is not finite (of the value part, for a dual number).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn evaluate<S: Real>(
+    body: &Body,
+    inputs: &Inputs<S>,
+    command: Option<&[f64]>,
+    t: f64,
+    y: &[S],
+    dy: &mut [S],
+    ws: &mut Workspace<S>,
+    record: Option<&mut Outputs<S>>,
+) -> Result<(), ModelError> {
+    assemble(body, inputs, command, y, ws);
+    let p = &body.params;
+    let n = body.tail.len();
+    let layout = Layout { n };
+    let dof = NH + n;
+
+    eliminate_prescribed(body, dof, ws);
+
+    // Solve M u_dot = rhs by Cholesky (M is symmetric positive definite).
+    if !solve_spd(&mut ws.mass, &ws.rhs, &mut ws.udot) {
+        return Err(ModelError::SingularMassMatrix { time: t });
+    }
+
+    // eta_dot = J(eta) nu (the Euler angles' sines and cosines are those of
+    // `assemble`, from the same y).
+    if p.clamped {
+        dy[0..12].fill(S::zero());
+    } else {
+        let nu = Vector6::from_column_slice(&y[6..12]);
+        let eta_dot = kinematics::eta_dot_of(&ws.euler, &nu)
+            .ok_or(ModelError::PitchSingularity { time: t })?;
+        dy[0..6].copy_from_slice(eta_dot.as_slice());
+        dy[6..12].copy_from_slice(&ws.udot.as_slice()[0..6]);
+    }
+    for i in 0..n {
+        dy[Layout::THETA + i] = ws.dtheta[i];
+        dy[layout.dtheta() + i] = ws.udot[NH + i];
+    }
+    dy[layout.phase()] = lit::<S>(2.0 * std::f64::consts::PI) * inputs.tbf;
+    if dy.iter().any(|v| !v.re().is_finite()) {
+        return Err(ModelError::NonFinite { time: t });
+    }
+
+    if let Some(rec) = record {
+        record_outputs(body, ws, t, y, rec);
+    }
+    Ok(())
 }
 
 /// Moves the prescribed coordinates (the clamped head, the joints with
@@ -174,7 +200,7 @@ impl OdeSystem for Dynamics<'_> {
 /// their columns of M leave rhs, and their rows become `u_dot_c = a_c`.
 /// The rows before elimination are kept in `ws.prescribed_mass` and
 /// `ws.prescribed_rhs`, from which the constraint forces are recorded.
-fn eliminate_prescribed(body: &Body, dof: usize, ws: &mut Workspace) {
+fn eliminate_prescribed<S: Real>(body: &Body, dof: usize, ws: &mut Workspace<S>) {
     // Prescribed accelerations: the clamped head, the ideal joints (the
     // servo-driven ones: a passive joint moves freely).
     let p = &body.params;
@@ -187,8 +213,13 @@ fn eliminate_prescribed(body: &Body, dof: usize, ws: &mut Workspace) {
             joints_prescribed && body.tail.links[c - NH].is_servo()
         }
     };
-    let prescribed_acc =
-        |c: usize, ws: &Workspace| if c < NH { 0.0 } else { ws.ddtheta_ref[c - NH] };
+    let prescribed_acc = |c: usize, ws: &Workspace<S>| {
+        if c < NH {
+            S::zero()
+        } else {
+            ws.ddtheta_ref[c - NH]
+        }
+    };
     if head_prescribed || joints_prescribed {
         ws.prescribed_mass.copy_from(&ws.mass);
         ws.prescribed_rhs.copy_from(&ws.rhs);
@@ -209,10 +240,10 @@ fn eliminate_prescribed(body: &Body, dof: usize, ws: &mut Workspace) {
                 continue;
             }
             for r in 0..dof {
-                ws.mass[(r, c)] = 0.0;
-                ws.mass[(c, r)] = 0.0;
+                ws.mass[(r, c)] = S::zero();
+                ws.mass[(c, r)] = S::zero();
             }
-            ws.mass[(c, c)] = 1.0;
+            ws.mass[(c, c)] = S::one();
             ws.rhs[c] = prescribed_acc(c, ws);
         }
     }

@@ -14,6 +14,7 @@
 //! ([`m2c`]). All quantities are about the body origin CO, in SI units.
 
 use super::kinematics::smtrx;
+use super::real::Real;
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use std::f64::consts::PI;
 
@@ -148,15 +149,15 @@ pub fn ellipsoid_inertia(m: f64, a: f64, b: f64) -> Matrix3<f64> {
 /// inertia about CO, I_o = I_g - m S(r_g)^2 = I_g + m (|r_g|^2 I3 - r_g r_g^T)
 /// (parallel-axis theorem). M_RB is symmetric, and positive definite when
 /// m > 0 and I_g is.
-pub fn rigid_body_mass(m: f64, r_g: &Vector3<f64>, inertia_cg: &Matrix3<f64>) -> Matrix6<f64> {
+pub fn rigid_body_mass<S: Real>(m: S, r_g: &Vector3<S>, inertia_cg: &Matrix3<S>) -> Matrix6<S> {
     let s = smtrx(r_g);
     let mut mrb = Matrix6::zeros();
     mrb.fixed_view_mut::<3, 3>(0, 0)
         .copy_from(&(Matrix3::identity() * m));
-    mrb.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-m * s));
-    mrb.fixed_view_mut::<3, 3>(3, 0).copy_from(&(m * s));
+    mrb.fixed_view_mut::<3, 3>(0, 3).copy_from(&(s * -m));
+    mrb.fixed_view_mut::<3, 3>(3, 0).copy_from(&(s * m));
     mrb.fixed_view_mut::<3, 3>(3, 3)
-        .copy_from(&(inertia_cg - m * s * s));
+        .copy_from(&(inertia_cg - s * m * s));
     mrb
 }
 
@@ -204,16 +205,16 @@ pub fn spheroid_added_mass(rho: f64, a: f64, b: f64) -> Matrix6<f64> {
 /// this gives the Newton-Euler terms `m (w x v + w x (w x r_g))` and
 /// `w x (I_o w) + m r_g x (w x v)`; for M_A it gives, among others, the
 /// Munk moment (k2 - k1) m_f u v in yaw.
-pub fn m2c(mass: &Matrix6<f64>, nu: &Vector6<f64>) -> Matrix6<f64> {
-    let m = (mass + mass.transpose()) * 0.5;
+pub fn m2c<S: Real>(mass: &Matrix6<S>, nu: &Vector6<S>) -> Matrix6<S> {
+    let m = (mass + mass.transpose()) * S::from(0.5);
     let nu1 = nu.fixed_rows::<3>(0);
     let nu2 = nu.fixed_rows::<3>(3);
     let m11 = m.fixed_view::<3, 3>(0, 0);
     let m12 = m.fixed_view::<3, 3>(0, 3);
     let m21 = m.fixed_view::<3, 3>(3, 0);
     let m22 = m.fixed_view::<3, 3>(3, 3);
-    let dt_dnu1: Vector3<f64> = m11 * nu1 + m12 * nu2;
-    let dt_dnu2: Vector3<f64> = m21 * nu1 + m22 * nu2;
+    let dt_dnu1: Vector3<S> = m11 * nu1 + m12 * nu2;
+    let dt_dnu2: Vector3<S> = m21 * nu1 + m22 * nu2;
     let s1 = -smtrx(&dt_dnu1);
     let s2 = -smtrx(&dt_dnu2);
     let mut c = Matrix6::zeros();
@@ -235,7 +236,7 @@ pub fn m2c(mass: &Matrix6<f64>, nu: &Vector6<f64>) -> Matrix6<f64> {
 /// `mass`: a 6x6 mass matrix [kg, kg m, kg m^2]; `nu = [u v w p q r]`
 /// [m/s, rad/s]. Returns [N, N m]; equal to `m2c(mass, nu) * nu` up to
 /// rounding, at a fraction of the cost (no 6x6 product).
-pub fn coriolis_force(mass: &Matrix6<f64>, nu: &Vector6<f64>) -> Vector6<f64> {
+pub fn coriolis_force<S: Real>(mass: &Matrix6<S>, nu: &Vector6<S>) -> Vector6<S> {
     let nu1 = Vector3::new(nu[0], nu[1], nu[2]);
     let nu2 = Vector3::new(nu[3], nu[4], nu[5]);
     let mut p1 = Vector3::zeros();
@@ -243,8 +244,8 @@ pub fn coriolis_force(mass: &Matrix6<f64>, nu: &Vector6<f64>) -> Vector6<f64> {
     for r in 0..3 {
         for c in 0..6 {
             let v = nu[c];
-            p1[r] += 0.5 * (mass[(r, c)] + mass[(c, r)]) * v;
-            p2[r] += 0.5 * (mass[(3 + r, c)] + mass[(c, 3 + r)]) * v;
+            p1[r] += S::from(0.5) * (mass[(r, c)] + mass[(c, r)]) * v;
+            p2[r] += S::from(0.5) * (mass[(3 + r, c)] + mass[(c, 3 + r)]) * v;
         }
     }
     let f = nu2.cross(&p1);

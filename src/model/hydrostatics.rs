@@ -12,6 +12,7 @@
 use nalgebra::{Vector3, Vector6};
 
 use super::kinematics::EulerTrig;
+use super::real::{Real, lit};
 
 /// Fossen's restoring vector g(eta) of a submerged body about the body
 /// origin CO (Fossen 2021, eq. 4.6), to be placed on the left of
@@ -45,19 +46,19 @@ pub fn gvect(
 
 /// [`gvect`] from the precomputed sines and cosines of the Euler angles
 /// (yaw unused).
-pub fn gvect_of(
-    w: f64,
-    b: f64,
-    t: &EulerTrig,
+pub fn gvect_of<S: Real>(
+    w: S,
+    b: S,
+    t: &EulerTrig<S>,
     r_g: &Vector3<f64>,
     r_b: &Vector3<f64>,
-) -> Vector6<f64> {
+) -> Vector6<S> {
     let (sth, cth, sphi, cphi) = (t.sth, t.cth, t.sphi, t.cphi);
     let net = w - b;
     // First moments of weight and buoyancy about CO [N m].
-    let xm = r_g[0] * w - r_b[0] * b;
-    let ym = r_g[1] * w - r_b[1] * b;
-    let zm = r_g[2] * w - r_b[2] * b;
+    let xm = lit::<S>(r_g[0]) * w - lit::<S>(r_b[0]) * b;
+    let ym = lit::<S>(r_g[1]) * w - lit::<S>(r_b[1]) * b;
+    let zm = lit::<S>(r_g[2]) * w - lit::<S>(r_b[2]) * b;
     Vector6::new(
         net * sth,
         -net * cth * sphi,

@@ -5,20 +5,23 @@ use super::error::ModelError;
 
 /// The control inputs of the fish. Defaults: the FMU's start values.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Inputs {
+///
+/// The scalar `S` is `f64`, or a dual number for the derivatives with
+/// respect to the inputs ([`Real`](super::Real)).
+pub struct Inputs<S = f64> {
     /// Tail-beat frequency f \[Hz\]. Default 1.
-    pub tbf: f64,
+    pub tbf: S,
     /// Wavelength lambda of the body wave \[m\]. Default 0.74 (one body length).
-    pub wavelength: f64,
+    pub wavelength: S,
     /// Supply voltage of the servos \[V\]; <= 0 leaves the tail unpowered. Default 6.
-    pub servo_voltage: f64,
+    pub servo_voltage: S,
     /// Scale A of the body-wave envelope \[1\]. Default 1.
-    pub amplitude_scale: f64,
+    pub amplitude_scale: S,
     /// Offset added to the first joint's reference \[rad\]; positive turns the
     /// fish toward positive yaw. Default 0.
-    pub tail_offset: f64,
+    pub tail_offset: S,
     /// Ballast mass above neutral buoyancy \[kg\]; positive sinks. Default 0.
-    pub ballast: f64,
+    pub ballast: S,
 }
 
 impl Inputs {
@@ -112,7 +115,7 @@ impl Inputs {
     }
 }
 
-impl Default for Inputs {
+impl Default for Inputs<f64> {
     fn default() -> Self {
         Self::DEFAULT
     }

@@ -22,6 +22,8 @@
 
 use nalgebra::{Matrix3, Vector3, Vector6};
 
+use super::real::{Real, lit};
+
 /// Smallest `|cos theta|` for which J2 is evaluated \[1\].
 ///
 /// Since `cos(90 deg - d) = sin d ~ d`, this is a margin of about 1e-6 rad
@@ -37,11 +39,12 @@ pub const PITCH_SINGULARITY_MARGIN: f64 = 1e-6;
 ///        [  a3   0   -a1 ]
 ///        [ -a2   a1   0  ]
 /// ```
-pub fn smtrx(a: &Vector3<f64>) -> Matrix3<f64> {
+pub fn smtrx<S: Real>(a: &Vector3<S>) -> Matrix3<S> {
+    let zero = S::zero();
     Matrix3::new(
-        0.0, -a[2], a[1], //
-        a[2], 0.0, -a[0], //
-        -a[1], a[0], 0.0,
+        zero, -a[2], a[1], //
+        a[2], zero, -a[0], //
+        -a[1], a[0], zero,
     )
 }
 
@@ -57,29 +60,44 @@ pub fn smtrx(a: &Vector3<f64>) -> Matrix3<f64> {
 ///
 /// `phi`, `theta`, `psi`: roll, pitch, yaw \[rad\]. J1 is orthonormal with
 /// determinant +1 for all angles (J1^-1 = J1^T).
-pub fn rzyx(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
+pub fn rzyx<S: Real>(phi: S, theta: S, psi: S) -> Matrix3<S> {
     rzyx_of(&EulerTrig::new(phi, theta, psi))
 }
 
 /// Sines and cosines of the Euler angles (phi, theta, psi), computed once
 /// and shared by [`rzyx_of`], [`tzyx_of`], [`eta_dot_of`] and the restoring
 /// forces ([`gvect_of`](super::hydrostatics::gvect_of)).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct EulerTrig {
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EulerTrig<S = f64> {
     /// sin and cos of roll phi \[1\].
-    pub sphi: f64,
-    pub cphi: f64,
+    pub sphi: S,
+    pub cphi: S,
     /// sin and cos of pitch theta \[1\].
-    pub sth: f64,
-    pub cth: f64,
+    pub sth: S,
+    pub cth: S,
     /// sin and cos of yaw psi \[1\].
-    pub spsi: f64,
-    pub cpsi: f64,
+    pub spsi: S,
+    pub cpsi: S,
 }
 
-impl EulerTrig {
+impl<S: Real> Default for EulerTrig<S> {
+    /// Zeros (not the trigonometry of any angle: a placeholder).
+    fn default() -> Self {
+        let zero = S::zero();
+        EulerTrig {
+            sphi: zero,
+            cphi: zero,
+            sth: zero,
+            cth: zero,
+            spsi: zero,
+            cpsi: zero,
+        }
+    }
+}
+
+impl<S: Real> EulerTrig<S> {
     /// The sines and cosines of roll `phi`, pitch `theta` and yaw `psi` \[rad\].
-    pub fn new(phi: f64, theta: f64, psi: f64) -> Self {
+    pub fn new(phi: S, theta: S, psi: S) -> Self {
         let (sphi, cphi) = phi.sin_cos();
         let (sth, cth) = theta.sin_cos();
         let (spsi, cpsi) = psi.sin_cos();
@@ -95,7 +113,7 @@ impl EulerTrig {
 }
 
 /// [`rzyx`] from precomputed sines and cosines.
-pub fn rzyx_of(t: &EulerTrig) -> Matrix3<f64> {
+pub fn rzyx_of<S: Real>(t: &EulerTrig<S>) -> Matrix3<S> {
     let (sphi, cphi, sth, cth, spsi, cpsi) = (t.sphi, t.cphi, t.sth, t.cth, t.spsi, t.cpsi);
     Matrix3::new(
         cpsi * cth,
@@ -123,26 +141,26 @@ pub fn rzyx_of(t: &EulerTrig) -> Matrix3<f64> {
 /// Returns `None` when `|cos theta| < PITCH_SINGULARITY_MARGIN` (pitch within
 /// about 1e-6 rad of +-90 deg, where J2 does not exist) or when `theta` is not
 /// finite; the model turns this into an error.
-pub fn tzyx(phi: f64, theta: f64) -> Option<Matrix3<f64>> {
-    tzyx_of(&EulerTrig::new(phi, theta, 0.0))
+pub fn tzyx<S: Real>(phi: S, theta: S) -> Option<Matrix3<S>> {
+    tzyx_of(&EulerTrig::new(phi, theta, S::zero()))
 }
 
 /// [`tzyx`] from precomputed sines and cosines (the yaw terms are unused).
-pub fn tzyx_of(t: &EulerTrig) -> Option<Matrix3<f64>> {
+pub fn tzyx_of<S: Real>(t: &EulerTrig<S>) -> Option<Matrix3<S>> {
     let (sth, cth) = (t.sth, t.cth);
-    if cth.is_nan() || cth.abs() < PITCH_SINGULARITY_MARGIN {
+    if cth.re().is_nan() || cth.re().abs() < PITCH_SINGULARITY_MARGIN {
         return None;
     }
     let (sphi, cphi) = (t.sphi, t.cphi);
     let tth = sth / cth;
     Some(Matrix3::new(
-        1.0,
+        lit(1.0),
         sphi * tth,
         cphi * tth,
-        0.0,
+        S::zero(),
         cphi,
         -sphi,
-        0.0,
+        S::zero(),
         sphi / cth,
         cphi / cth,
     ))
@@ -153,12 +171,12 @@ pub fn tzyx_of(t: &EulerTrig) -> Option<Matrix3<f64>> {
 /// `nu2 = [p q r]` [rad/s]; `eta = [x y z phi theta psi]` [m, rad].
 ///
 /// Returns `None` at the pitch singularity (see [`tzyx`]).
-pub fn eta_dot(eta: &Vector6<f64>, nu: &Vector6<f64>) -> Option<Vector6<f64>> {
+pub fn eta_dot<S: Real>(eta: &Vector6<S>, nu: &Vector6<S>) -> Option<Vector6<S>> {
     eta_dot_of(&EulerTrig::new(eta[3], eta[4], eta[5]), nu)
 }
 
 /// [`eta_dot`] from the precomputed sines and cosines of eta's Euler angles.
-pub fn eta_dot_of(t: &EulerTrig, nu: &Vector6<f64>) -> Option<Vector6<f64>> {
+pub fn eta_dot_of<S: Real>(t: &EulerTrig<S>, nu: &Vector6<S>) -> Option<Vector6<S>> {
     let j2 = tzyx_of(t)?;
     let p_dot = rzyx_of(t) * nu.fixed_rows::<3>(0);
     let theta_dot = j2 * nu.fixed_rows::<3>(3);

@@ -25,6 +25,8 @@
 
 use nalgebra::Vector3;
 
+use super::real::{Real, lit};
+
 /// Virtual mass per unit length of a section of depth `s` \[kg/m\]:
 /// m = (pi/4) rho s^2 beta (Lighthill 1970; beta = 1 for a thin plate).
 pub fn virtual_mass_per_length(rho: f64, beta: f64, s: f64) -> f64 {
@@ -38,15 +40,15 @@ pub fn virtual_mass_per_length(rho: f64, beta: f64, s: f64) -> f64 {
 /// `m` the virtual mass per unit length at the TE.
 ///
 /// The result does not depend on the sign chosen for `n`.
-pub fn trailing_edge_force(
+pub fn trailing_edge_force<S: Real>(
     m: f64,
-    v: &Vector3<f64>,
-    tau: &Vector3<f64>,
-    n: &Vector3<f64>,
-) -> Vector3<f64> {
+    v: &Vector3<S>,
+    tau: &Vector3<S>,
+    n: &Vector3<S>,
+) -> Vector3<S> {
     let u = v.dot(tau);
     let w = v.dot(n);
-    n * (-m * u * w) + tau * (0.5 * m * w * w)
+    n * (lit::<S>(-m) * u * w) + tau * (lit::<S>(0.5 * m) * w * w)
 }
 
 /// Moments mu_k = ∫_0^L m(s) s^k ds (k = 0, 1, 2) of the virtual mass along
@@ -92,26 +94,26 @@ impl LinkAddedMass {
     /// acceleration (the bias parts alone give the velocity-product terms).
     /// Returns (dP/dt, dH/dt + v_rel x P); the water's reaction is minus both.
     #[allow(clippy::too_many_arguments)]
-    pub fn momentum_rate(
+    pub fn momentum_rate<S: Real>(
         &self,
-        n: &Vector3<f64>,
-        omega: &Vector3<f64>,
-        omega_head: &Vector3<f64>,
-        v_rel: &Vector3<f64>,
-        a: &Vector3<f64>,
-        alpha: &Vector3<f64>,
-    ) -> (Vector3<f64>, Vector3<f64>) {
+        n: &Vector3<S>,
+        omega: &Vector3<S>,
+        omega_head: &Vector3<S>,
+        v_rel: &Vector3<S>,
+        a: &Vector3<S>,
+        alpha: &Vector3<S>,
+    ) -> (Vector3<S>, Vector3<S>) {
         let z = Vector3::z();
+        let (mu0, mu1, mu2) = (lit::<S>(self.mu0), lit::<S>(self.mu1), lit::<S>(self.mu2));
         let w_n = n.dot(v_rel);
         let omega_z = omega.z;
-        let momentum = n * (self.mu0 * w_n + self.mu1 * omega_z);
+        let momentum = n * (mu0 * w_n + mu1 * omega_z);
         let n_dot = omega.cross(n);
         let dw = n.dot(a) + n_dot.dot(v_rel);
         let domega = z.dot(alpha);
-        let dp =
-            n * (self.mu0 * dw + self.mu1 * domega) + n_dot * (self.mu0 * w_n + self.mu1 * omega_z);
-        let dh = z * (self.mu1 * dw + self.mu2 * domega)
-            + omega_head.cross(&z) * (self.mu1 * w_n + self.mu2 * omega_z)
+        let dp = n * (mu0 * dw + mu1 * domega) + n_dot * (mu0 * w_n + mu1 * omega_z);
+        let dh = z * (mu1 * dw + mu2 * domega)
+            + omega_head.cross(&z) * (mu1 * w_n + mu2 * omega_z)
             + v_rel.cross(&momentum);
         (dp, dh)
     }

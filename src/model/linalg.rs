@@ -3,6 +3,8 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use super::real::Real;
+
 /// Solves `mass x = rhs` for a symmetric positive definite `mass` by
 /// Cholesky's factorization M = L L^T and two triangular solves, L y = rhs
 /// and L^T x = y (Golub and Van Loan, *Matrix Computations*, 4th ed.,
@@ -16,17 +18,21 @@ use nalgebra::{DMatrix, DVector};
 /// views even for static sizes, and took a quarter of an evaluation at
 /// d = 8); other sizes use nalgebra's in place (moved into the
 /// decomposition and back, so nothing is allocated).
-pub(super) fn solve_spd(mass: &mut DMatrix<f64>, rhs: &DVector<f64>, x: &mut DVector<f64>) -> bool {
+pub(super) fn solve_spd<S: Real>(
+    mass: &mut DMatrix<S>,
+    rhs: &DVector<S>,
+    x: &mut DVector<S>,
+) -> bool {
     let d = mass.nrows();
     if mass.ncols() != d || rhs.len() != d || x.len() != d {
         return false;
     }
     let (m, b, out) = (mass.as_slice(), rhs.as_slice(), x.as_mut_slice());
     match d {
-        7 => cholesky_solve_fixed::<7>(m, b, out),
-        8 => cholesky_solve_fixed::<8>(m, b, out),
-        9 => cholesky_solve_fixed::<9>(m, b, out),
-        10 => cholesky_solve_fixed::<10>(m, b, out),
+        7 => cholesky_solve_fixed::<S, 7>(m, b, out),
+        8 => cholesky_solve_fixed::<S, 8>(m, b, out),
+        9 => cholesky_solve_fixed::<S, 9>(m, b, out),
+        10 => cholesky_solve_fixed::<S, 10>(m, b, out),
         _ => {
             let owned = std::mem::replace(mass, DMatrix::zeros(0, 0));
             match owned.cholesky() {
@@ -56,16 +62,16 @@ pub(super) fn solve_spd(mass: &mut DMatrix<f64>, rhs: &DVector<f64>, x: &mut DVe
 /// `y_i = (b_i - sum_{k<i} l_ik y_k) / l_ii` and back substitution
 /// `x_i = (y_i - sum_{k>i} l_ki x_k) / l_ii`. About D^3/3 + 2 D^2 flops and
 /// D square roots; no allocation.
-fn cholesky_solve_fixed<const D: usize>(m: &[f64], b: &[f64], x: &mut [f64]) -> bool {
+fn cholesky_solve_fixed<S: Real, const D: usize>(m: &[S], b: &[S], x: &mut [S]) -> bool {
     if m.len() != D * D || b.len() != D || x.len() != D {
         return false;
     }
     // l[c][r]: column-major like `m`; only r >= c is used.
-    let mut l = [[0.0f64; D]; D];
+    let mut l = [[S::zero(); D]; D];
     for (c, col) in l.iter_mut().enumerate() {
         col.copy_from_slice(&m[c * D..(c + 1) * D]);
     }
-    let mut inv_diag = [0.0f64; D];
+    let mut inv_diag = [S::zero(); D];
     for j in 0..D {
         // Columns 0..j are final; column j is being computed.
         let (done, rest) = l.split_at_mut(j);
@@ -74,12 +80,12 @@ fn cholesky_solve_fixed<const D: usize>(m: &[f64], b: &[f64], x: &mut [f64]) -> 
         for col in done.iter() {
             pivot -= col[j] * col[j];
         }
-        if pivot.is_nan() || pivot <= 0.0 {
+        if pivot.re().is_nan() || pivot.re() <= 0.0 {
             return false;
         }
         let l_jj = pivot.sqrt();
         col_j[j] = l_jj;
-        let inv = 1.0 / l_jj;
+        let inv = S::one() / l_jj;
         inv_diag[j] = inv;
         for i in (j + 1)..D {
             let mut v = col_j[i];
@@ -89,18 +95,18 @@ fn cholesky_solve_fixed<const D: usize>(m: &[f64], b: &[f64], x: &mut [f64]) -> 
             col_j[i] = v * inv;
         }
     }
-    let mut y = [0.0f64; D];
+    let mut y = [S::zero(); D];
     for i in 0..D {
         let mut v = b[i];
         for (col, y_k) in l[..i].iter().zip(&y[..i]) {
-            v -= col[i] * y_k;
+            v -= col[i] * *y_k;
         }
         y[i] = v * inv_diag[i];
     }
     for i in (0..D).rev() {
         let mut v = y[i];
         for (l_ki, x_k) in l[i][i + 1..].iter().zip(&y[i + 1..]) {
-            v -= l_ki * x_k;
+            v -= *l_ki * *x_k;
         }
         y[i] = v * inv_diag[i];
     }

@@ -3,65 +3,137 @@
 use nalgebra::{Vector3, Vector6};
 
 use super::kinematics;
+use super::real::Real;
 use super::servo::ServoState;
 
 /// What one joint is doing.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct JointOutput {
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointOutput<S = f64> {
     /// Joint angle theta_i \[rad\] (about the head's z axis).
-    pub theta: f64,
+    pub theta: S,
     /// Joint rate \[rad/s\].
-    pub dtheta: f64,
+    pub dtheta: S,
     /// Reference angle \[rad\].
-    pub theta_ref: f64,
+    pub theta_ref: S,
     /// The servo's operating point (with ideal servos: the torque needed,
     /// and zero electrical quantities).
-    pub servo: ServoState,
+    pub servo: ServoState<S>,
 }
 
-/// Everything the fish reports at one instant.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Outputs {
+/// Everything the fish reports at one instant, in the evaluation's scalar
+/// `S` (`f64`; a dual number carries each output's directional derivative).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outputs<S = f64> {
     /// Time \[s\].
     pub time: f64,
     /// Pose eta = \[x y z phi theta psi\] (NED) \[m, rad\].
-    pub eta: Vector6<f64>,
+    pub eta: Vector6<S>,
     /// Body velocities nu = \[u v w p q r\] \[m/s, rad/s\].
-    pub nu: Vector6<f64>,
+    pub nu: Vector6<S>,
     /// Horizontal speed over ground \[m/s\].
-    pub speed: f64,
+    pub speed: S,
     /// Lighthill reactive force and moment on the fish about the head origin,
     /// head frame: \[X Y Z K M N\] \[N, N m\].
-    pub reactive: Vector6<f64>,
+    pub reactive: Vector6<S>,
     /// Resistive force along the head's x axis, positive backward \[N\].
-    pub drag: f64,
+    pub drag: S,
     /// Power dissipated by resistive forces (>= 0) \[W\].
-    pub drag_power: f64,
+    pub drag_power: S,
     /// Power shed into the wake at the trailing edge, -F_TE . v_TE \[W\].
-    pub shed_power: f64,
+    pub shed_power: S,
     /// Mechanical power of all servo shafts, sum tau_i dtheta_i \[W\].
-    pub shaft_power: f64,
+    pub shaft_power: S,
     /// Electrical power of all servos \[W\].
-    pub electrical_power: f64,
+    pub electrical_power: S,
     /// Trailing-edge position in the head frame \[m\].
-    pub tail_tip: Vector3<f64>,
+    pub tail_tip: Vector3<S>,
     /// Trailing-edge velocity relative to the water, head frame \[m/s\].
-    pub tail_tip_velocity: Vector3<f64>,
+    pub tail_tip_velocity: Vector3<S>,
     /// Unit direction of the last link (tailward), head frame.
-    pub last_link_direction: Vector3<f64>,
+    pub last_link_direction: Vector3<S>,
     /// The joints, from the head to the TE.
-    pub joints: Vec<JointOutput>,
+    pub joints: Vec<JointOutput<S>>,
     /// The state vector y at this instant, in the layout of
     /// [`Fish::state`](super::Fish::state): \[eta(6), nu(6), theta(n),
     /// dtheta(n), phase\]. With ideal servos its joint angles and rates are
     /// the integrated ones, which follow the references (`joints`) to the
     /// integrator's accuracy.
-    pub state: Vec<f64>,
+    pub state: Vec<S>,
     /// Its time derivative dy/dt at this instant (what a Model Exchange
     /// importer integrates): zero for a clamped head, the reference's rates
     /// and accelerations for the joints with ideal servos, 2 pi tbf for the
     /// phase.
-    pub state_rate: Vec<f64>,
+    pub state_rate: Vec<S>,
+}
+
+impl<S: Real> Default for JointOutput<S> {
+    /// A joint at rest at zero.
+    fn default() -> Self {
+        JointOutput {
+            theta: S::zero(),
+            dtheta: S::zero(),
+            theta_ref: S::zero(),
+            servo: ServoState::default(),
+        }
+    }
+}
+
+impl<S: Real> Default for Outputs<S> {
+    /// Zeros at time 0, no joints and no state.
+    fn default() -> Self {
+        Outputs {
+            time: 0.0,
+            eta: Vector6::zeros(),
+            nu: Vector6::zeros(),
+            speed: S::zero(),
+            reactive: Vector6::zeros(),
+            drag: S::zero(),
+            drag_power: S::zero(),
+            shed_power: S::zero(),
+            shaft_power: S::zero(),
+            electrical_power: S::zero(),
+            tail_tip: Vector3::zeros(),
+            tail_tip_velocity: Vector3::zeros(),
+            last_link_direction: Vector3::zeros(),
+            joints: Vec::new(),
+            state: Vec::new(),
+            state_rate: Vec::new(),
+        }
+    }
+}
+
+impl<S: Real> Outputs<S> {
+    /// Every value mapped by `f` (a dual number's value or derivative
+    /// part), the time kept.
+    pub fn map(&self, f: impl Fn(S) -> f64 + Copy) -> Outputs {
+        Outputs {
+            time: self.time,
+            eta: self.eta.map(f),
+            nu: self.nu.map(f),
+            speed: f(self.speed),
+            reactive: self.reactive.map(f),
+            drag: f(self.drag),
+            drag_power: f(self.drag_power),
+            shed_power: f(self.shed_power),
+            shaft_power: f(self.shaft_power),
+            electrical_power: f(self.electrical_power),
+            tail_tip: self.tail_tip.map(f),
+            tail_tip_velocity: self.tail_tip_velocity.map(f),
+            last_link_direction: self.last_link_direction.map(f),
+            joints: self
+                .joints
+                .iter()
+                .map(|j| JointOutput {
+                    theta: f(j.theta),
+                    dtheta: f(j.dtheta),
+                    theta_ref: f(j.theta_ref),
+                    servo: j.servo.map(f),
+                })
+                .collect(),
+            state: self.state.iter().map(|&v| f(v)).collect(),
+            state_rate: self.state_rate.iter().map(|&v| f(v)).collect(),
+        }
+    }
 }
 
 impl Outputs {

@@ -8,10 +8,17 @@ use super::body::Body;
 use super::kinematics;
 use super::layout::NH;
 use super::outputs::{JointOutput, Outputs};
+use super::real::{Real, lit};
 use super::servo::ServoState;
 use super::workspace::Workspace;
 
-pub(super) fn record_outputs(body: &Body, ws: &Workspace, t: f64, y: &[f64], rec: &mut Outputs) {
+pub(super) fn record_outputs<S: Real>(
+    body: &Body,
+    ws: &Workspace<S>,
+    t: f64,
+    y: &[S],
+    rec: &mut Outputs<S>,
+) {
     let r = &ws.recorded;
     rec.reactive = r.reactive;
     rec.drag = r.drag;
@@ -30,7 +37,7 @@ pub(super) fn record_outputs(body: &Body, ws: &Workspace, t: f64, y: &[f64], rec
         Vector6::from_column_slice(&y[6..12])
     };
     let flow = if p.clamped {
-        Vector3::new(p.flow_speed, 0.0, 0.0)
+        Vector3::new(lit(p.flow_speed), S::zero(), S::zero())
     } else {
         Vector3::zeros()
     };
@@ -40,7 +47,7 @@ pub(super) fn record_outputs(body: &Body, ws: &Workspace, t: f64, y: &[f64], rec
     let alpha0 = Vector3::new(ws.udot[3], ws.udot[4], ws.udot[5]);
 
     // Reactive force of the water carried by each link: -dP/dt and -dH/dt.
-    let mut omega_dot_rel = 0.0;
+    let mut omega_dot_rel = S::zero();
     for i in 0..n {
         let k = ws.links[i];
         let am = body.tail.added_mass[i];
@@ -62,8 +69,8 @@ pub(super) fn record_outputs(body: &Body, ws: &Workspace, t: f64, y: &[f64], rec
     }
 
     // Joints: torques (the ones needed, with ideal servos) and powers.
-    let mut shaft = 0.0;
-    let mut electrical = 0.0;
+    let mut shaft = S::zero();
+    let mut electrical = S::zero();
     for i in 0..n {
         let servo = if p.ideal_servo && body.tail.links[i].is_servo() {
             // tau = M_row u_dot - rhs_row of the joint, before elimination.
@@ -94,7 +101,7 @@ pub(super) fn record_outputs(body: &Body, ws: &Workspace, t: f64, y: &[f64], rec
     rec.eta = eta;
     rec.nu = nu;
     let horizontal = if p.clamped {
-        0.0
+        S::zero()
     } else {
         let r = kinematics::rzyx_of(&ws.euler) * v0;
         (r.x * r.x + r.y * r.y).sqrt()

@@ -51,6 +51,8 @@
 //! between the two points and holds them outside (no data there). This is
 //! an empirical fit to the data sheet, not a motor law.
 
+use super::real::{Real, lit};
+
 /// Servo parameters, all at the output shaft (after the gearbox).
 ///
 /// [`Default`] is the Hitec HS-5646WP from its data sheet: 0.20 / 0.18 s
@@ -147,15 +149,15 @@ pub struct ServoParams {
 /// The motor constants in effect at one supply voltage (all at the output
 /// shaft): R \[Ohm\], K_t \[N m/A\], K_e \[V s/rad\], tau_c \[N m\].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct MotorConstants {
+pub struct MotorConstants<S = f64> {
     /// Armature resistance R \[Ohm\].
-    pub resistance: f64,
+    pub resistance: S,
     /// Torque constant K_t \[N m/A\].
-    pub torque_constant: f64,
+    pub torque_constant: S,
     /// Back-EMF constant K_e \[V s/rad\].
-    pub back_emf_constant: f64,
+    pub back_emf_constant: S,
     /// Coulomb friction torque tau_c \[N m\].
-    pub friction_torque: f64,
+    pub friction_torque: S,
 }
 
 /// Hitec HS-5646WP data sheet figures, used by the defaults.
@@ -195,16 +197,16 @@ impl ServoParams {
     /// constant is `c_rated + s (c_high - c_rated)` (module doc: the data
     /// sheet's two points, linearly interpolated, held outside). A NaN
     /// supply gives NaN constants.
-    pub fn constants_at(&self, supply: f64) -> MotorConstants {
+    pub fn constants_at<S: Real>(&self, supply: S) -> MotorConstants<S> {
         let span = self.high_voltage - self.rated_voltage;
-        let s = if supply.is_nan() {
-            f64::NAN
+        let s = if supply.re().is_nan() {
+            lit(f64::NAN)
         } else if span > 0.0 {
-            ((supply - self.rated_voltage) / span).clamp(0.0, 1.0)
+            ((supply - lit(self.rated_voltage)) / lit(span)).clamp(S::zero(), lit(1.0))
         } else {
-            0.0
+            S::zero()
         };
-        let lerp = |a: f64, b: f64| a + s * (b - a);
+        let lerp = |a: f64, b: f64| lit::<S>(a) + s * lit(b - a);
         MotorConstants {
             resistance: lerp(self.resistance, self.resistance_high),
             torque_constant: lerp(self.torque_constant, self.torque_constant_high),
@@ -222,44 +224,77 @@ impl Default for ServoParams {
 }
 
 /// The servo's electrical and mechanical operating point at one instant.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct ServoState {
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ServoState<S = f64> {
     /// Armature voltage V_a \[V\].
-    pub voltage: f64,
+    pub voltage: S,
     /// Motor current i \[A\].
-    pub current: f64,
+    pub current: S,
     /// Output torque on the joint, K_t i - friction \[N m\].
-    pub torque: f64,
+    pub torque: S,
     /// Electrical power V_a i \[W\].
-    pub electrical_power: f64,
+    pub electrical_power: S,
     /// Copper loss i^2 R \[W\].
-    pub copper_loss: f64,
+    pub copper_loss: S,
     /// Gear loss (K_e - K_t) i dtheta \[W\].
-    pub gear_loss: f64,
+    pub gear_loss: S,
     /// Friction loss friction * dtheta \[W\].
-    pub friction_loss: f64,
+    pub friction_loss: S,
     /// Shaft power torque * dtheta \[W\].
-    pub shaft_power: f64,
+    pub shaft_power: S,
+}
+
+impl<S: Real> Default for ServoState<S> {
+    /// At rest: every quantity zero.
+    fn default() -> Self {
+        let zero = S::zero();
+        ServoState {
+            voltage: zero,
+            current: zero,
+            torque: zero,
+            electrical_power: zero,
+            copper_loss: zero,
+            gear_loss: zero,
+            friction_loss: zero,
+            shaft_power: zero,
+        }
+    }
+}
+
+impl<S: Real> ServoState<S> {
+    /// Every field mapped by `f` (a dual number's value or derivative part).
+    pub fn map(&self, f: impl Fn(S) -> f64) -> ServoState {
+        ServoState {
+            voltage: f(self.voltage),
+            current: f(self.current),
+            torque: f(self.torque),
+            electrical_power: f(self.electrical_power),
+            copper_loss: f(self.copper_loss),
+            gear_loss: f(self.gear_loss),
+            friction_loss: f(self.friction_loss),
+            shaft_power: f(self.shaft_power),
+        }
+    }
 }
 
 /// Saturation sat(u, +-limit) for limit > 0 that propagates NaN (never
 /// panics, unlike `f64::clamp` with NaN bounds).
-fn saturate(u: f64, limit: f64) -> f64 {
-    if u.is_nan() || limit.is_nan() {
-        f64::NAN
+fn saturate<S: Real>(u: S, limit: S) -> S {
+    if u.re().is_nan() || limit.re().is_nan() {
+        lit(f64::NAN)
     } else {
         u.min(limit).max(-limit)
     }
 }
 
 /// Smoothed sign: tanh(x / scale) for scale > 0, sign(x) (0 at 0) otherwise.
-fn smooth_sign(x: f64, scale: f64) -> f64 {
+fn smooth_sign<S: Real>(x: S, scale: f64) -> S {
     if scale > 0.0 {
-        (x / scale).tanh()
-    } else if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
+        (x / lit(scale)).tanh()
+    } else if x.re() > 0.0 {
+        lit(1.0)
+    } else if x.re() < 0.0 {
+        lit(-1.0)
     } else {
         // 0 at rest, NaN stays NaN.
         x
@@ -269,12 +304,12 @@ fn smooth_sign(x: f64, scale: f64) -> f64 {
 /// Coulomb friction torque tau_f = tau_c tanh(dtheta / omega_s) \[N m\]
 /// opposing the joint rate `dtheta` \[rad/s\], with the rated tau_c
 /// (`friction_torque`; [`servo`] uses the one at its supply).
-pub fn friction(p: &ServoParams, dtheta: f64) -> f64 {
-    coulomb(p.friction_torque, p.friction_smoothing_rate, dtheta)
+pub fn friction<S: Real>(p: &ServoParams, dtheta: S) -> S {
+    coulomb(lit(p.friction_torque), p.friction_smoothing_rate, dtheta)
 }
 
 /// tau_c tanh(dtheta / omega_s) (sign function for omega_s <= 0).
-fn coulomb(tau_c: f64, omega_s: f64, dtheta: f64) -> f64 {
+fn coulomb<S: Real>(tau_c: S, omega_s: f64, dtheta: S) -> S {
     tau_c * smooth_sign(dtheta, omega_s)
 }
 
@@ -287,16 +322,16 @@ fn coulomb(tau_c: f64, omega_s: f64, dtheta: f64) -> f64 {
 /// the adaptive integrator rejected steps and RK4 its order), and outside
 /// the band the loop drives with the error beyond the band. `e_d <= 0`
 /// returns `e` itself (bit for bit); NaN propagates.
-pub fn dead_zone(e: f64, e_d: f64) -> f64 {
+pub fn dead_zone<S: Real>(e: S, e_d: f64) -> S {
     if e_d > 0.0 {
-        if e > e_d {
-            e - e_d
-        } else if e < -e_d {
-            e + e_d
-        } else if e.is_nan() {
+        if e.re() > e_d {
+            e - lit(e_d)
+        } else if e.re() < -e_d {
+            e + lit(e_d)
+        } else if e.re().is_nan() {
             e
         } else {
-            0.0
+            S::zero()
         }
     } else {
         e
@@ -319,33 +354,39 @@ pub fn dead_zone(e: f64, e_d: f64) -> f64 {
 /// `shaft_power = -friction_loss`.
 ///
 /// Never panics; a NaN input gives NaN outputs (the model checks them).
-pub fn servo(p: &ServoParams, supply: f64, theta_ref: f64, theta: f64, dtheta: f64) -> ServoState {
-    if supply <= 0.0 {
+pub fn servo<S: Real>(
+    p: &ServoParams,
+    supply: S,
+    theta_ref: S,
+    theta: S,
+    dtheta: S,
+) -> ServoState<S> {
+    if supply.re() <= 0.0 {
         let tau_f = friction(p, dtheta);
         return ServoState {
-            voltage: 0.0,
-            current: 0.0,
+            voltage: S::zero(),
+            current: S::zero(),
             torque: -tau_f,
-            electrical_power: 0.0,
-            copper_loss: 0.0,
-            gear_loss: 0.0,
+            electrical_power: S::zero(),
+            copper_loss: S::zero(),
+            gear_loss: S::zero(),
             friction_loss: tau_f * dtheta,
             shaft_power: -tau_f * dtheta,
         };
     }
-    let c = p.constants_at(supply);
-    let tau_f = coulomb(c.friction_torque, p.friction_smoothing_rate, dtheta);
+    let k = p.constants_at(supply);
+    let tau_f = coulomb(k.friction_torque, p.friction_smoothing_rate, dtheta);
     let error = dead_zone(theta_ref - theta, p.deadband);
-    let voltage = saturate(p.kp * error - p.kd * dtheta, supply);
-    let current = (voltage - c.back_emf_constant * dtheta) / c.resistance;
-    let torque = c.torque_constant * current - tau_f;
+    let voltage = saturate(lit::<S>(p.kp) * error - lit::<S>(p.kd) * dtheta, supply);
+    let current = (voltage - k.back_emf_constant * dtheta) / k.resistance;
+    let torque = k.torque_constant * current - tau_f;
     ServoState {
         voltage,
         current,
         torque,
         electrical_power: voltage * current,
-        copper_loss: current * current * c.resistance,
-        gear_loss: (c.back_emf_constant - c.torque_constant) * current * dtheta,
+        copper_loss: current * current * k.resistance,
+        gear_loss: (k.back_emf_constant - k.torque_constant) * current * dtheta,
         friction_loss: tau_f * dtheta,
         shaft_power: torque * dtheta,
     }

@@ -87,62 +87,71 @@
 //! Nothing here allocates: the chain is walked joint by joint, carrying the
 //! previous joint's (xi, h) and their phase derivatives.
 
-/// The commanded body wave h(xi, t) = A (c1 xi + c2 xi^2) sin(k xi - phi).
+use super::real::{Real, lit};
+
+/// The commanded body wave h(xi, t) = A (c1 xi + c2 xi^2) sin(k xi - phi),
+/// with the amplitude and the wave number (from the inputs) of scalar `S`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BodyWave {
+pub struct BodyWave<S = f64> {
     /// Linear envelope coefficient c1 \[1\].
     pub c1: f64,
     /// Quadratic envelope coefficient c2 \[1/m\].
     pub c2: f64,
     /// Amplitude scale A \[1\].
-    pub amplitude: f64,
+    pub amplitude: S,
     /// Wave number k = 2 pi / wavelength \[1/m\].
-    pub wavenumber: f64,
+    pub wavenumber: S,
 }
 
 /// h and its partial derivatives at one (xi, phi).
 #[derive(Debug, Clone, Copy)]
-struct Partials {
-    h: f64,
-    h_xi: f64,
-    h_phi: f64,
-    h_xixi: f64,
-    h_xiphi: f64,
-    h_phiphi: f64,
+struct Partials<S> {
+    h: S,
+    h_xi: S,
+    h_phi: S,
+    h_xixi: S,
+    h_xiphi: S,
+    h_phiphi: S,
 }
 
-impl BodyWave {
+impl<S: Real> BodyWave<S> {
     /// Envelope E(xi) = A (c1 xi + c2 xi^2) \[m\].
-    pub fn envelope(&self, xi: f64) -> f64 {
-        self.amplitude * (self.c1 * xi + self.c2 * xi * xi)
+    pub fn envelope(&self, xi: S) -> S {
+        self.amplitude * (lit::<S>(self.c1) * xi + lit::<S>(self.c2) * xi * xi)
+    }
+
+    /// E'(xi) = A (c1 + 2 c2 xi) \[1\].
+    fn envelope_slope(&self, xi: S) -> S {
+        self.amplitude * (lit::<S>(self.c1) + lit::<S>(2.0 * self.c2) * xi)
     }
 
     /// Lateral displacement h(xi, phi) = E(xi) sin(k xi - phi) \[m\] at axial
     /// position `xi` \[m\] from the tail root and phase `phi` \[rad\].
-    pub fn lateral(&self, xi: f64, phi: f64) -> f64 {
+    pub fn lateral(&self, xi: S, phi: S) -> S {
         self.envelope(xi) * (self.wavenumber * xi - phi).sin()
     }
 
     /// Slope dh/dxi = E'(xi) sin(k xi - phi) + k E(xi) cos(k xi - phi) \[1\].
-    pub fn slope(&self, xi: f64, phi: f64) -> f64 {
+    pub fn slope(&self, xi: S, phi: S) -> S {
         let (s, c) = (self.wavenumber * xi - phi).sin_cos();
         let e = self.envelope(xi);
-        let de = self.amplitude * (self.c1 + 2.0 * self.c2 * xi);
+        let de = self.envelope_slope(xi);
         de * s + self.wavenumber * e * c
     }
 
     /// h and the partial derivatives listed in the module doc, at `xi` with
     /// `(s, c)` = (sin, cos)(k xi - phi).
-    fn partials(&self, xi: f64, (s, c): (f64, f64)) -> Partials {
+    fn partials(&self, xi: S, (s, c): (S, S)) -> Partials<S> {
         let k = self.wavenumber;
+        let two = lit::<S>(2.0);
         let e = self.envelope(xi);
-        let de = self.amplitude * (self.c1 + 2.0 * self.c2 * xi);
-        let dde = 2.0 * self.amplitude * self.c2;
+        let de = self.envelope_slope(xi);
+        let dde = two * self.amplitude * lit(self.c2);
         Partials {
             h: e * s,
             h_xi: de * s + k * e * c,
             h_phi: -e * c,
-            h_xixi: dde * s + 2.0 * k * de * c - k * k * e * s,
+            h_xixi: dde * s + two * k * de * c - k * k * e * s,
             h_xiphi: -de * c + k * e * s,
             h_phiphi: -e * s,
         }
@@ -165,51 +174,73 @@ impl BodyWave {
     /// is (k delta)^3 / 6; the rule above stops with k delta below about
     /// 1e-8 for the paper's wave, so it is below 1e-24), saving one sin_cos
     /// per joint.
-    fn next_joint_xi(&self, phi: f64, xi0: f64, h0: f64, len: f64) -> (f64, (f64, f64)) {
+    ///
+    /// With dual numbers the iteration's tests read the values, so the
+    /// values are those of `f64`; the last step is a Newton step, whose
+    /// derivative part is the implicit derivative -G_p / G_xi of the root
+    /// (to the size of G there, rounding), and the sine and cosine at the
+    /// root take their derivative from sin_cos at the root (the Taylor
+    /// series' derivative is only first-order accurate in k delta) and
+    /// their value from the series, as in `f64`.
+    fn next_joint_xi(&self, phi: S, xi0: S, h0: S, len: f64) -> (S, (S, S)) {
         // Newton converges quadratically; bisection alone needs at most ~60
         // halvings of a double interval, so 100 iterations always suffice.
         const MAX_ITER: usize = 100;
         let k = self.wavenumber;
-        let (mut lo, mut hi) = (xi0, xi0 + len);
+        let two = lit::<S>(2.0);
+        let (mut lo, mut hi) = (xi0, xi0 + lit(len));
         let mut xi = hi;
         for _ in 0..MAX_ITER {
             let (s, c) = (k * xi - phi).sin_cos();
             let e = self.envelope(xi);
-            let de = self.amplitude * (self.c1 + 2.0 * self.c2 * xi);
+            let de = self.envelope_slope(xi);
             let dxi = xi - xi0;
             let dh = e * s - h0;
-            let g = dxi * dxi + dh * dh - len * len;
-            if g == 0.0 {
+            let g = dxi * dxi + dh * dh - lit(len * len);
+            if g.re() == 0.0 {
                 return (xi, (s, c));
             }
-            if g < 0.0 {
+            if g.re() < 0.0 {
                 lo = xi;
             } else {
                 hi = xi;
             }
             let h_xi = de * s + k * e * c;
-            let dg = 2.0 * (dxi + dh * h_xi);
+            let dg = two * (dxi + dh * h_xi);
             let newton = xi - g / dg;
-            let scale = xi.abs() + len;
+            let scale = (xi.abs() + lit(len)).re();
             // A Newton step below rounding is convergence, even where it
             // lands on the bracket's end (G is then rounding noise).
-            let mut converged = (newton - xi).abs() <= 2.0 * f64::EPSILON * scale;
-            let accepted = converged || (newton > lo && newton < hi);
+            let mut converged = (newton - xi).abs().re() <= 2.0 * f64::EPSILON * scale;
+            let accepted = converged || (newton.re() > lo.re() && newton.re() < hi.re());
             // Newton left the bracket (or dg was 0 or NaN): bisect.
-            let next = if accepted { newton } else { 0.5 * (lo + hi) };
+            let next = if accepted {
+                newton
+            } else {
+                lit::<S>(0.5) * (lo + hi)
+            };
             let step = next - xi;
-            converged = converged || hi - lo <= 2.0 * f64::EPSILON * scale;
+            converged = converged || (hi - lo).re() <= 2.0 * f64::EPSILON * scale;
             if accepted && !converged {
-                let h_xixi = 2.0 * self.amplitude * self.c2 * s + 2.0 * k * de * c - k * k * e * s;
-                let curvature = (1.0 + h_xi * h_xi + dh * h_xixi).abs() / dg.abs();
-                converged = curvature * step * step <= 0.25 * f64::EPSILON * next.abs();
+                let h_xixi =
+                    two * self.amplitude * lit(self.c2) * s + two * k * de * c - k * k * e * s;
+                let curvature = (lit::<S>(1.0) + h_xi * h_xi + dh * h_xixi).abs() / dg.abs();
+                converged = (curvature * step * step).re() <= 0.25 * f64::EPSILON * next.abs().re();
             }
             // (sin, cos)(k (xi + step) - phi) to second order in k step.
             let ks = k * step;
-            let half_ks2 = 0.5 * ks * ks;
+            let half_ks2 = lit::<S>(0.5) * ks * ks;
             xi = next;
             if converged {
-                return (xi, (s + c * ks - s * half_ks2, c - s * ks - c * half_ks2));
+                let series = (s + c * ks - s * half_ks2, c - s * ks - c * half_ks2);
+                if !S::DUAL {
+                    return (xi, series);
+                }
+                let (s_root, c_root) = (k * xi - phi).sin_cos();
+                return (
+                    xi,
+                    (s_root.with_re(series.0.re()), c_root.with_re(series.1.re())),
+                );
             }
         }
         (xi, (k * xi - phi).sin_cos())
@@ -222,14 +253,16 @@ impl BodyWave {
     fn walk(
         &self,
         lengths: &[f64],
-        phi: f64,
-        mut visit: impl FnMut(usize, &Link),
+        phi: S,
+        mut visit: impl FnMut(usize, &Link<S>),
     ) -> Option<usize> {
+        let zero = S::zero();
+        let two = lit::<S>(2.0);
         // Joint j: position and its first and second phase derivatives.
-        let (mut xi, mut h) = (0.0, 0.0);
-        let (mut xi_p, mut h_p, mut xi_pp, mut h_pp) = (0.0, 0.0, 0.0, 0.0);
+        let (mut xi, mut h) = (zero, zero);
+        let (mut xi_p, mut h_p, mut xi_pp, mut h_pp) = (zero, zero, zero, zero);
         // Absolute angle of the previous link (the head axis for link 0).
-        let (mut beta, mut beta_p, mut beta_pp) = (0.0, 0.0, 0.0);
+        let (mut beta, mut beta_p, mut beta_pp) = (zero, zero, zero);
         for (j, &len) in lengths.iter().enumerate() {
             if !(len > 0.0 && len.is_finite()) {
                 return Some(j);
@@ -244,7 +277,7 @@ impl BodyWave {
             let hn_p = q.h_xi * xn_p + q.h_phi;
             let (dxi_p, dh_p) = (xn_p - xi_p, hn_p - h_p);
             // Second derivatives (D . D'' + |D'|^2 = 0).
-            let curv = q.h_xixi * xn_p * xn_p + 2.0 * q.h_xiphi * xn_p + q.h_phiphi;
+            let curv = q.h_xixi * xn_p * xn_p + two * q.h_xiphi * xn_p + q.h_phiphi;
             let xn_pp = (dxi * xi_pp - dh * (curv - h_pp) - (dxi_p * dxi_p + dh_p * dh_p)) / den;
             let hn_pp = q.h_xi * xn_pp + curv;
             let (dxi_pp, dh_pp) = (xn_pp - xi_pp, hn_pp - h_pp);
@@ -254,7 +287,7 @@ impl BodyWave {
             let dot = dxi * dxi_p + dh * dh_p;
             let b = dh.atan2(dxi);
             let b_p = cross / r2;
-            let b_pp = (dxi * dh_pp - dh * dxi_pp) / r2 - 2.0 * cross * dot / (r2 * r2);
+            let b_pp = (dxi * dh_pp - dh * dxi_pp) / r2 - two * cross * dot / (r2 * r2);
             visit(
                 j,
                 &Link {
@@ -274,28 +307,43 @@ impl BodyWave {
 }
 
 /// One fitted link: its end point (joint j+1) and its joint reference.
-struct Link {
-    end: (f64, f64),
-    reference: JointReference,
+struct Link<S> {
+    end: (S, S),
+    reference: JointReference<S>,
 }
 
 /// Relative joint angles (radians, counter-clockwise in the (xi, h) plane)
 /// and their first and second derivatives with respect to the phase phi.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct JointReference {
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointReference<S = f64> {
     /// Relative joint angle theta_j = beta_j - beta_{j-1} \[rad\].
-    pub angle: f64,
+    pub angle: S,
     /// d theta_j / d phi \[rad/rad\].
-    pub d_angle: f64,
+    pub d_angle: S,
     /// d^2 theta_j / d phi^2 \[rad/rad^2\].
-    pub dd_angle: f64,
+    pub dd_angle: S,
 }
 
-const NAN_REFERENCE: JointReference = JointReference {
-    angle: f64::NAN,
-    d_angle: f64::NAN,
-    dd_angle: f64::NAN,
-};
+impl<S: Real> Default for JointReference<S> {
+    /// Zeros.
+    fn default() -> Self {
+        JointReference {
+            angle: S::zero(),
+            d_angle: S::zero(),
+            dd_angle: S::zero(),
+        }
+    }
+}
+
+/// A reference of NaNs (a broken chain).
+fn nan_reference<S: Real>() -> JointReference<S> {
+    let nan = lit::<S>(f64::NAN);
+    JointReference {
+        angle: nan,
+        d_angle: nan,
+        dd_angle: nan,
+    }
+}
 
 /// Joint references of a chain of links of the given lengths whose joint
 /// points all lie on the wave at phase phi; writes one per link into `out`.
@@ -307,11 +355,16 @@ const NAN_REFERENCE: JointReference = JointReference {
 /// untouched. A non-positive or non-finite length breaks the chain: that
 /// joint and all after it get NaN references (the model rejects non-finite
 /// values). Allocates nothing; never panics.
-pub fn fit_joints(wave: &BodyWave, lengths: &[f64], phi: f64, out: &mut [JointReference]) {
+pub fn fit_joints<S: Real>(
+    wave: &BodyWave<S>,
+    lengths: &[f64],
+    phi: S,
+    out: &mut [JointReference<S>],
+) {
     let n = lengths.len().min(out.len());
     let (lengths, out) = (&lengths[..n], &mut out[..n]);
     if let Some(broken) = wave.walk(lengths, phi, |j, link| out[j] = link.reference) {
-        out[broken..].fill(NAN_REFERENCE);
+        out[broken..].fill(nan_reference());
     }
 }
 
@@ -320,11 +373,12 @@ pub fn fit_joints(wave: &BodyWave, lengths: &[f64], phi: f64, out: &mut [JointRe
 /// 0 is the tail root (0, 0) and is not written. Writes
 /// `min(lengths.len(), out.len())` entries; a non-positive or non-finite
 /// length gives NaN points from there on.
-pub fn fit_points(wave: &BodyWave, lengths: &[f64], phi: f64, out: &mut [(f64, f64)]) {
+pub fn fit_points<S: Real>(wave: &BodyWave<S>, lengths: &[f64], phi: S, out: &mut [(S, S)]) {
     let n = lengths.len().min(out.len());
     let (lengths, out) = (&lengths[..n], &mut out[..n]);
     if let Some(broken) = wave.walk(lengths, phi, |j, link| out[j] = link.end) {
-        out[broken..].fill((f64::NAN, f64::NAN));
+        let nan = lit::<S>(f64::NAN);
+        out[broken..].fill((nan, nan));
     }
 }
 

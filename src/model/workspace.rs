@@ -5,51 +5,53 @@ use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 use super::kinematics;
 use super::layout::{Layout, NH};
 use super::memo::Memo;
+use super::real::Real;
 use super::servo::ServoState;
 use super::wave::JointReference;
 
 /// Per-link kinematic quantities of one evaluation (head frame).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub(super) struct LinkKinematics {
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct LinkKinematics<S = f64> {
     /// Joint position p_i \[m\].
-    pub(super) p: Vector3<f64>,
+    pub(super) p: Vector3<S>,
     /// Joint velocity relative to the head frame \[m/s\].
-    pub(super) p_dot: Vector3<f64>,
+    pub(super) p_dot: Vector3<S>,
     /// Bias (velocity-product) acceleration of p_i relative to the head frame.
-    pub(super) p_ddot_bias: Vector3<f64>,
+    pub(super) p_ddot_bias: Vector3<S>,
     /// Link direction e_i and normal n_i.
-    pub(super) e: Vector3<f64>,
-    pub(super) n: Vector3<f64>,
+    pub(super) e: Vector3<S>,
+    pub(super) n: Vector3<S>,
     /// Sum of joint rates up to and including this link \[rad/s\].
-    pub(super) omega_rel: f64,
+    pub(super) omega_rel: S,
 }
 
-/// Scratch space for one derivative evaluation, allocated once.
+/// Scratch space for one derivative evaluation, allocated once, in the
+/// evaluation's scalar `S` (`f64`, or a dual number for derivatives).
 #[derive(Debug, Clone, PartialEq)]
-pub(super) struct Workspace {
-    pub(super) mass: DMatrix<f64>,
-    pub(super) rhs: DVector<f64>,
+pub(super) struct Workspace<S = f64> {
+    pub(super) mass: DMatrix<S>,
+    pub(super) rhs: DVector<S>,
     /// Rows of M and rhs of the prescribed coordinates, before elimination.
-    pub(super) prescribed_mass: DMatrix<f64>,
-    pub(super) prescribed_rhs: DVector<f64>,
+    pub(super) prescribed_mass: DMatrix<S>,
+    pub(super) prescribed_rhs: DVector<S>,
     /// Sines and cosines of the head's Euler angles at this evaluation.
-    pub(super) euler: kinematics::EulerTrig,
+    pub(super) euler: kinematics::EulerTrig<S>,
     /// Column i of the head rows of M, Lambda^c_i s_i (see `assemble`).
-    pub(super) joint_force: Vec<Vector6<f64>>,
-    pub(super) udot: DVector<f64>,
-    pub(super) links: Vec<LinkKinematics>,
-    pub(super) wave_refs: Vec<JointReference>,
-    pub(super) theta: Vec<f64>,
-    pub(super) dtheta: Vec<f64>,
-    pub(super) ddtheta_ref: Vec<f64>,
-    pub(super) theta_ref: Vec<f64>,
-    pub(super) servo: Vec<ServoState>,
+    pub(super) joint_force: Vec<Vector6<S>>,
+    pub(super) udot: DVector<S>,
+    pub(super) links: Vec<LinkKinematics<S>>,
+    pub(super) wave_refs: Vec<JointReference<S>>,
+    pub(super) theta: Vec<S>,
+    pub(super) dtheta: Vec<S>,
+    pub(super) ddtheta_ref: Vec<S>,
+    pub(super) theta_ref: Vec<S>,
+    pub(super) servo: Vec<ServoState<S>>,
     /// The last successful evaluation, as a pure function of its arguments
     /// (see [`Memo`]).
     pub(super) memo: Memo,
     /// The outputs `assemble` computed on the way (read by output
     /// evaluations, including one answered from the memo).
-    pub(super) recorded: Recorded,
+    pub(super) recorded: Recorded<S>,
     /// Derivative evaluations computed in full (not answered by the memo),
     /// for tests and studies of the integrators' cost.
     pub(super) evaluations: u64,
@@ -62,18 +64,45 @@ pub(super) struct Workspace {
 /// workspace with the rest of the evaluation, so that an output refresh at
 /// the state of the last evaluation (the last stage of an adaptive step)
 /// reads it instead of evaluating again.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub(super) struct Recorded {
-    pub(super) reactive: Vector6<f64>,
-    pub(super) drag: f64,
-    pub(super) drag_power: f64,
-    pub(super) shed_power: f64,
-    pub(super) tail_tip: Vector3<f64>,
-    pub(super) tail_tip_velocity: Vector3<f64>,
-    pub(super) last_link_direction: Vector3<f64>,
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Recorded<S = f64> {
+    pub(super) reactive: Vector6<S>,
+    pub(super) drag: S,
+    pub(super) drag_power: S,
+    pub(super) shed_power: S,
+    pub(super) tail_tip: Vector3<S>,
+    pub(super) tail_tip_velocity: Vector3<S>,
+    pub(super) last_link_direction: Vector3<S>,
 }
 
-impl Workspace {
+impl<S: Real> Default for LinkKinematics<S> {
+    fn default() -> Self {
+        LinkKinematics {
+            p: Vector3::zeros(),
+            p_dot: Vector3::zeros(),
+            p_ddot_bias: Vector3::zeros(),
+            e: Vector3::zeros(),
+            n: Vector3::zeros(),
+            omega_rel: S::zero(),
+        }
+    }
+}
+
+impl<S: Real> Default for Recorded<S> {
+    fn default() -> Self {
+        Recorded {
+            reactive: Vector6::zeros(),
+            drag: S::zero(),
+            drag_power: S::zero(),
+            shed_power: S::zero(),
+            tail_tip: Vector3::zeros(),
+            tail_tip_velocity: Vector3::zeros(),
+            last_link_direction: Vector3::zeros(),
+        }
+    }
+}
+
+impl<S: Real> Workspace<S> {
     pub(super) fn new(n: usize) -> Self {
         let dof = NH + n;
         Workspace {
@@ -86,10 +115,10 @@ impl Workspace {
             udot: DVector::zeros(dof),
             links: vec![LinkKinematics::default(); n],
             wave_refs: vec![JointReference::default(); n],
-            theta: vec![0.0; n],
-            dtheta: vec![0.0; n],
-            ddtheta_ref: vec![0.0; n],
-            theta_ref: vec![0.0; n],
+            theta: vec![S::zero(); n],
+            dtheta: vec![S::zero(); n],
+            ddtheta_ref: vec![S::zero(); n],
+            theta_ref: vec![S::zero(); n],
             servo: vec![ServoState::default(); n],
             memo: Memo::new(Layout { n }.len()),
             recorded: Recorded::default(),
