@@ -2,7 +2,7 @@
 <fmiModelDescription
     fmiVersion="2.0"
     modelName="fish"
-    guid="{ca5c1e9f-4660-8c18-8066-53bbfeeb463a}"
+    guid="{99b11d12-4d12-8d58-bd3f-e22cff4e45af}"
     description="Carangiform robotic fish: Fossen 6-DOF head, Kane 2-link tail, Lighthill reactive forces, DC servos"
     version="0.1.0"
     generationTool="fmi-layer 0.1.0"
@@ -17,7 +17,7 @@
       canNotUseMemoryManagementFunctions="true"
       canGetAndSetFMUstate="true"
       canSerializeFMUstate="true"
-      providesDirectionalDerivative="false"/>
+      providesDirectionalDerivative="true"/>
 
   <CoSimulation
       modelIdentifier="fish"
@@ -30,7 +30,7 @@
       canNotUseMemoryManagementFunctions="true"
       canGetAndSetFMUstate="true"
       canSerializeFMUstate="true"
-      providesDirectionalDerivative="false"/>
+      providesDirectionalDerivative="true"/>
 
   <UnitDefinitions>
     <Unit name="Hz">

@@ -6,9 +6,10 @@
 use crate::model::command::CommandHold;
 use crate::model::{Fish, Inputs, ModelError, Params};
 use crate::table::{MODEL_INFO, Var};
+use fmi_layer::machine::Interface;
 use fmi_layer::model_exchange::{ModelExchange, ModelExchangeHooks, states};
 use fmi_layer::slave::{Slave, StepError, Values};
-use fmi_layer::variables::ModelInfo;
+use fmi_layer::variables::{Causality, ModelInfo, ValueReference};
 
 /// fish.fmu's model behind the FMI layer: a [`Fish`] with two tail links.
 #[derive(Debug, Clone)]
@@ -80,6 +81,64 @@ impl Slave for FishSlave {
     }
 
     const MODEL_EXCHANGE: Option<ModelExchangeHooks<Self>> = Some(ModelExchangeHooks::of());
+
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
+
+    /// The model's exact directional derivative ([`Fish::directional_derivative`],
+    /// forward-mode automatic differentiation) at the current state and
+    /// the inputs in `values`, mapped to and from the variables by the
+    /// table's bindings: the seeds on the states go to the state direction
+    /// (in the order of the derivatives), those on the inputs to the input
+    /// direction (every binding of an input is a plain copy of one field,
+    /// so reading a copy of the values with the inputs replaced by their
+    /// seeds gives the direction), and every unknown is read from the
+    /// derivative of the outputs written by the output bindings (plain
+    /// copies too), in Model Exchange with the state variables' own
+    /// direction, as [`ModelExchange::outputs`] writes the states.
+    fn directional_derivative(
+        &mut self,
+        interface: Interface,
+        values: &Values,
+        t: f64,
+        known: &[ValueReference],
+        dv_known: &[f64],
+        unknown: &[ValueReference],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), StepError> {
+        if interface == Interface::ModelExchange {
+            check_model_exchange(&self.fish)?;
+        }
+        let (inputs, _) = inputs_from(values);
+        let mut dy = vec![0.0; self.fish.state().len()];
+        let mut seeds = values.clone();
+        for &var in Var::ALL {
+            if var.variable().causality == Causality::Input {
+                seeds.set_real(var.vr(), 0.0);
+            }
+        }
+        for (&vr, &d) in known.iter().zip(dv_known) {
+            match states(&MODEL_INFO).position(|(_, state)| state == vr) {
+                Some(k) => dy[k] += d,
+                None => seeds.set_real(vr, seeds.real(vr) + d),
+            }
+        }
+        let mut du = Inputs::CONSTANT;
+        Var::read_inputs(&seeds, &mut du);
+        self.fish.set_current_time(t);
+        let tangent = self
+            .fish
+            .directional_derivative(&inputs, &dy, &du)
+            .map_err(step_error)?;
+        let mut out = values.clone();
+        Var::write_outputs(&tangent.derivative, &mut out);
+        if interface == Interface::ModelExchange {
+            write_states(&dy, &mut out);
+        }
+        for (&vr, d) in unknown.iter().zip(dv_unknown) {
+            *d = out.real(vr);
+        }
+        Ok(())
+    }
 
     fn initialize(values: &mut Values, start_time: f64) -> Result<Self, String> {
         let params = params_from(values);

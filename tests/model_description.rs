@@ -100,7 +100,7 @@ fn fmi_rs_parses_and_validates_it() {
     assert!(cs.canNotUseMemoryManagementFunctions);
     assert!(!cs.needsExecutionTool);
     assert!(!cs.canBeInstantiatedOnlyOncePerProcess);
-    assert!(!cs.providesDirectionalDerivative);
+    assert!(cs.providesDirectionalDerivative);
     assert_eq!(cs.canInterpolateInputs, MODEL_INFO.can_interpolate_inputs);
     assert_eq!(
         cs.maxOutputDerivativeOrder,

@@ -56,6 +56,7 @@ use super::body::Body;
 use super::command::{self, CommandHold};
 use super::dynamics::{Dynamics, joint_references};
 use super::integrator::{OdeSystem, Rk4};
+use super::jacobian::{self, Tangent};
 use super::layout::Layout;
 use super::params::Params;
 use super::step_policy::{self, Plan};
@@ -310,6 +311,30 @@ impl Fish {
     pub fn evaluate(&mut self, inputs: &Inputs) -> Result<(), ModelError> {
         inputs.validate()?;
         self.refresh_outputs(inputs)
+    }
+
+    /// The exact directional derivative of dy/dt and of the outputs at the
+    /// current time and state with `inputs` held, along the state direction
+    /// `dy` (one value per state) and the input direction `du` (module
+    /// [`jacobian`]: forward-mode automatic differentiation of the same
+    /// evaluation; the value parts are the `f64` evaluation's). The servos
+    /// see the held command if there is one, as the outputs do.
+    pub fn directional_derivative(
+        &self,
+        inputs: &Inputs,
+        dy: &[f64],
+        du: &Inputs,
+    ) -> Result<Tangent, ModelError> {
+        let command = held_of(&self.body.params, &self.command);
+        jacobian::directional_derivative(
+            &self.body,
+            command,
+            self.time,
+            &self.state,
+            inputs,
+            dy,
+            du,
+        )
     }
 
     /// The outputs at the current time (as of the last advance or refresh).

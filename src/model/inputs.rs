@@ -24,6 +24,33 @@ pub struct Inputs<S = f64> {
     pub ballast: S,
 }
 
+impl<S: Copy> Inputs<S> {
+    /// The fields as an array, in the order of [`Inputs::NAMES`]: the one
+    /// place besides the struct and [`Inputs::from_array`] that lists them.
+    pub const fn to_array(&self) -> [S; 6] {
+        [
+            self.tbf,
+            self.wavelength,
+            self.servo_voltage,
+            self.amplitude_scale,
+            self.tail_offset,
+            self.ballast,
+        ]
+    }
+
+    /// The inputs from an array in the order of [`Inputs::NAMES`].
+    pub const fn from_array(a: [S; 6]) -> Inputs<S> {
+        Inputs {
+            tbf: a[0],
+            wavelength: a[1],
+            servo_voltage: a[2],
+            amplitude_scale: a[3],
+            tail_offset: a[4],
+            ballast: a[5],
+        }
+    }
+}
+
 impl Inputs {
     /// The FMU's start values.
     pub const DEFAULT: Inputs = Inputs {
@@ -44,31 +71,6 @@ impl Inputs {
         "tail_offset",
         "ballast",
     ];
-
-    /// The fields as an array, in the order of [`Inputs::NAMES`]: the one
-    /// place besides the struct and [`Inputs::from_array`] that lists them.
-    pub const fn to_array(&self) -> [f64; 6] {
-        [
-            self.tbf,
-            self.wavelength,
-            self.servo_voltage,
-            self.amplitude_scale,
-            self.tail_offset,
-            self.ballast,
-        ]
-    }
-
-    /// The inputs from an array in the order of [`Inputs::NAMES`].
-    pub const fn from_array(a: [f64; 6]) -> Inputs {
-        Inputs {
-            tbf: a[0],
-            wavelength: a[1],
-            servo_voltage: a[2],
-            amplitude_scale: a[3],
-            tail_offset: a[4],
-            ballast: a[5],
-        }
-    }
 
     /// `self + rate * dt`, field by field.
     pub(super) fn extrapolate(&self, rate: &Inputs, dt: f64) -> Inputs {

@@ -2,6 +2,7 @@
 //! and the [`Values`] store that the layer keeps for every variable.
 
 use super::hooks::{ModelExchangeHooks, ModelExchangeInfo};
+use super::machine::Interface;
 use super::variables::{ModelInfo, ValueReference};
 
 pub use super::values::{Scalar, StepError, Values};
@@ -47,7 +48,10 @@ pub trait Slave: Clone + Send + Sized + 'static {
     /// input, or in Model Exchange a continuous state, the variable its
     /// derivative is [`derivative_of`](crate::variables::Variable::derivative_of)),
     /// written to `dv_unknown` in the order of `unknown`. A known listed
-    /// twice contributes both seeds.
+    /// twice contributes both seeds. `interface` is the instance's: in
+    /// Model Exchange the states are knowns and a state variable's value is
+    /// the importer's state (as [`ModelExchange::outputs`](crate::model_exchange::ModelExchange::outputs)
+    /// writes it), in Co-Simulation only the inputs are knowns.
     ///
     /// The layer has checked the call sequence, that `known` and `dv_known`
     /// have the same length and `unknown` and `dv_unknown` too, that every
@@ -57,8 +61,10 @@ pub trait Slave: Clone + Send + Sized + 'static {
     /// (the default answers that it is not provided). `&mut self` for a
     /// workspace, as in [`ModelExchange::derivatives`](crate::model_exchange::ModelExchange::derivatives):
     /// the states stay as they were.
+    #[allow(clippy::too_many_arguments)]
     fn directional_derivative(
         &mut self,
+        interface: Interface,
         values: &Values,
         t: f64,
         known: &[ValueReference],
@@ -66,7 +72,7 @@ pub trait Slave: Clone + Send + Sized + 'static {
         unknown: &[ValueReference],
         dv_unknown: &mut [f64],
     ) -> Result<(), StepError> {
-        let _ = (values, t, known, dv_known, unknown, dv_unknown);
+        let _ = (interface, values, t, known, dv_known, unknown, dv_unknown);
         Err(StepError::Error(
             "directional derivatives are not provided by this model".into(),
         ))

@@ -103,7 +103,7 @@ impl<S: Slave> Instance<S> {
             if unknown.is_empty() {
                 return Ok(());
             }
-            let t = i.time;
+            let (t, interface) = (i.time, i.interface);
             let model = i.slave.as_mut().ok_or_else(|| {
                 Fault::error(
                     "no model: the instance failed before fmi2ExitInitializationMode built it",
@@ -113,7 +113,15 @@ impl<S: Slave> Instance<S> {
             scratch.clear();
             scratch.resize(unknown.len(), 0.0);
             let result = model
-                .directional_derivative(&i.values, t, known, dv_known, unknown, &mut scratch)
+                .directional_derivative(
+                    interface,
+                    &i.values,
+                    t,
+                    known,
+                    dv_known,
+                    unknown,
+                    &mut scratch,
+                )
                 .map_err(|e| match e {
                     StepError::Discard(m) => Fault::discard(format!(
                         "the directional derivative at t = {t:?} discarded: {m}"
