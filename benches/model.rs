@@ -21,6 +21,12 @@
 //!   answers: every call fits the wave and evaluates, which the bench
 //!   asserts through `Fish::evaluations`.
 //!
+//! - `jacobian_column`: `Fish::directional_derivative` along one state
+//!   (theta1): one column of the Jacobian of dy/dt and of the outputs, the
+//!   same evaluation on dual numbers (a workspace of duals allocated per
+//!   call, as fmi2GetDirectionalDerivative does), against `evaluation`;
+//!   `jacobian_input_column` the same along an input (tail_offset).
+//!
 //! each for the paper's fish and for uniform tails of n = 2, 4, 8, 16, 32
 //! links (`Link::uniform_tail`), so that the growth with n is visible; and
 //! `paper_fish_internal_step/advance_10ms/<ms>`: the paper's fish advanced
@@ -87,6 +93,27 @@ fn defaults(c: &mut Criterion) {
     g.bench_function("advance_10ms", |b| b.iter(|| advance(&mut fish, 0.01)));
     let (mut fish, mut flip) = (paper_fish(), false);
     g.bench_function("evaluation", |b| b.iter(|| evaluate(&mut fish, &mut flip)));
+    let fish = paper_fish();
+    let mut dy = vec![0.0; fish.state().len()];
+    dy[12] = 1.0;
+    let no_input = Inputs::CONSTANT;
+    g.bench_function("jacobian_column", |b| {
+        b.iter(|| {
+            fish.directional_derivative(black_box(&Inputs::DEFAULT), black_box(&dy), &no_input)
+                .expect("differentiates")
+        })
+    });
+    let no_state = vec![0.0; fish.state().len()];
+    let offset = Inputs {
+        tail_offset: 1.0,
+        ..Inputs::CONSTANT
+    };
+    g.bench_function("jacobian_input_column", |b| {
+        b.iter(|| {
+            fish.directional_derivative(black_box(&Inputs::DEFAULT), &no_state, black_box(&offset))
+                .expect("differentiates")
+        })
+    });
     g.finish();
 }
 

@@ -94,12 +94,14 @@ impl Slave for FishSlave {
     /// seeds gives the direction), and every unknown is read from the
     /// derivative of the outputs written by the output bindings (plain
     /// copies too), in Model Exchange with the state variables' own
-    /// direction, as [`ModelExchange::outputs`] writes the states.
+    /// direction, as [`ModelExchange::outputs`] writes the states. The
+    /// time is not read (the dynamics are autonomous), and nothing of the
+    /// model changes: the call is a pure query.
     fn directional_derivative(
         &mut self,
         interface: Interface,
         values: &Values,
-        t: f64,
+        _t: f64,
         known: &[ValueReference],
         dv_known: &[f64],
         unknown: &[ValueReference],
@@ -124,7 +126,6 @@ impl Slave for FishSlave {
         }
         let mut du = Inputs::CONSTANT;
         Var::read_inputs(&seeds, &mut du);
-        self.fish.set_current_time(t);
         let tangent = self
             .fish
             .directional_derivative(&inputs, &dy, &du)

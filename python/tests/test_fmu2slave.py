@@ -86,8 +86,12 @@ def test_every_function_answers(md, unzipped, vr):
         s.getRealOutputDerivatives([vr["x"]], [1])
     s.reset()
     start(s)
+    # Directional derivatives (providesDirectionalDerivative): the state x
+    # does not feed through from tbf; a state is no known in Co-Simulation.
+    assert s.getDirectionalDerivative([vr["x"]], [vr["tbf"]], [1.0]) == [0.0]
+    assert math.isfinite(s.getDirectionalDerivative([vr["thrust"]], [vr["tail_offset"]], [1.0])[0])
     with pytest.raises(FMICallException):
-        s.getDirectionalDerivative([vr["x"]], [vr["tbf"]], [1.0])
+        s.getDirectionalDerivative([vr["thrust"]], [vr["x"]], [1.0])
     s.reset()
     start(s)
     with pytest.raises(FMICallException):

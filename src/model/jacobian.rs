@@ -1,6 +1,6 @@
 //! Exact directional derivatives of the right-hand side and the outputs by
 //! forward-mode automatic differentiation: the model's evaluation
-//! ([`evaluate`](super::dynamics::evaluate), generic over
+//! (`dynamics::evaluate`, generic over
 //! [`Real`](super::Real)) run once on dual numbers `y + eps dy`,
 //! `u + eps du` gives f(y, u) and the outputs in the value parts and
 //! `J_y dy + J_u du` in the derivative parts, to rounding (Griewank and
