@@ -254,3 +254,35 @@ fn the_jacobian_at_the_servo_voltage_limit_is_the_central_differences() {
     assert_eq!(t.derivative.joint(0).servo.voltage, 0.0, "dV/dtheta1");
     assert!(check_columns(&mut fish, &inputs, "saturated") <= 1.0);
 }
+
+/// Through the C ABI (the layer's test importer) with ideal servos and a
+/// clamped head, where a state variable's value differs by interface: in
+/// Model Exchange `theta1` is the importer's state (its own derivative
+/// against itself is 1, and the reference's does not read it), in
+/// Co-Simulation the output of the reference, which follows `tail_offset`
+/// with the steering sign -1 (exactly: the offset is added to the fitted
+/// angle). The clamped head's rates are 0 whatever the state.
+#[test]
+fn state_variables_follow_the_interface_with_ideal_servos() {
+    use fish::slave::FishSlave;
+    use fish::table::Var;
+    use fmi_layer::testing::importer::Inst;
+    use fmi_sys::fmi2::fmi2Status_fmi2OK as OK;
+
+    let vrs = |vars: &[Var]| vars.iter().map(|v| v.vr()).collect::<Vec<_>>();
+    let modes = [Var::IdealServo.vr(), Var::Clamped.vr()];
+    let me = Inst::<FishSlave>::new_me("dd-ideal-me");
+    assert_eq!(me.set_boolean(&modes, &[1, 1]), OK);
+    me.init_me(0.0);
+    let unknowns = vrs(&[Var::Theta1, Var::Theta1Ref, Var::DerU]);
+    let (s, d) = me.directional_derivative(&unknowns, &[Var::Theta1.vr()], &[1.0]);
+    assert_eq!(s, OK, "{:?}", me.messages());
+    assert_eq!(d, [1.0, 0.0, 0.0]);
+    let cs = Inst::<FishSlave>::new("dd-ideal-cs");
+    assert_eq!(cs.set_boolean(&modes, &[1, 1]), OK);
+    cs.init(0.0);
+    assert_eq!(cs.step(0.0, 0.1), OK);
+    let (s, d) = cs.directional_derivative(&unknowns, &[Var::TailOffset.vr()], &[1.0]);
+    assert_eq!(s, OK, "{:?}", cs.messages());
+    assert_eq!(d, [-1.0, -1.0, 0.0]);
+}
