@@ -31,6 +31,19 @@ fn main() {
     println!("cargo:rerun-if-changed=fmu/exports.map");
     println!("cargo:rerun-if-changed={TEMPLATE}");
     println!("cargo:rerun-if-env-changed=FISH_TAIL_LINKS");
+    // FISH_FMI=3 makes the cdylib export FMI 3.0 (the `fmi3*` functions,
+    // cfg `fish_fmi3`) instead of FMI 2.0: fish_fmi3.fmu's library.
+    println!("cargo:rerun-if-changed=fmu/exports_fmi3.map");
+    println!("cargo:rerun-if-env-changed=FISH_FMI");
+    println!("cargo::rustc-check-cfg=cfg(fish_fmi3)");
+    let fmi3 = match std::env::var("FISH_FMI").as_deref() {
+        Err(_) | Ok("2") => false,
+        Ok("3") => true,
+        Ok(other) => panic!("FISH_FMI = {other:?}: 2 (the default) or 3"),
+    };
+    if fmi3 {
+        println!("cargo:rustc-cfg=fish_fmi3");
+    }
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let out = std::path::PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
 
@@ -56,7 +69,11 @@ fn main() {
     .expect("writes the exported model");
 
     if std::env::var("CARGO_CFG_TARGET_OS").as_deref() == Ok("linux") {
-        let map = root.join("fmu/exports.map");
+        let map = root.join(if fmi3 {
+            "fmu/exports_fmi3.map"
+        } else {
+            "fmu/exports.map"
+        });
         println!("cargo:rustc-cdylib-link-arg=-fuse-ld=lld");
         println!(
             "cargo:rustc-cdylib-link-arg=-Wl,--version-script={}",

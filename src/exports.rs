@@ -5,4 +5,12 @@
 //! (whose documentation gives the contract of every function). controller.fmu
 //! exports itself with the same line (Co-Simulation only).
 
+//!
+//! Built with `FISH_FMI=3` (build.rs, cfg `fish_fmi3`) the library exports
+//! the 75 functions of FMI 3.0 instead, from the same model and table
+//! ([`export_fmi3!`](fmi_layer::export_fmi3)): fish_fmi3.fmu's library.
+
+#[cfg(not(fish_fmi3))]
 fmi_layer::export_fmi2!(crate::slave::exported::Exported, model_exchange);
+#[cfg(fish_fmi3)]
+fmi_layer::export_fmi3!(crate::slave::exported::Exported);

@@ -30,6 +30,7 @@ pub mod archive;
 pub mod binary;
 pub mod cdylib;
 pub mod docs;
+pub mod fmi3;
 pub mod platforms;
 pub mod reference;
 

@@ -11,6 +11,7 @@
 
 mod define;
 pub mod ffi;
+pub mod fmi3;
 pub mod guid;
 mod hooks;
 pub mod instance;

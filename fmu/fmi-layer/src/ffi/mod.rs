@@ -106,7 +106,7 @@ impl LogSink for CLogger {
     }
 }
 
-fn panic_message(payload: &(dyn Any + Send)) -> String {
+pub(crate) fn panic_message(payload: &(dyn Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
         (*s).to_string()
     } else if let Some(s) = payload.downcast_ref::<String>() {
@@ -177,7 +177,7 @@ fn fits<T>(n: usize) -> bool {
 /// # Safety
 /// If `p` is not NULL it points to `n` initialised elements that stay valid
 /// and unmodified during the call.
-unsafe fn input<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn input<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         return Some(&[]);
     }
@@ -193,7 +193,7 @@ unsafe fn input<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
 /// # Safety
 /// If `p` is not NULL it points to `n` elements, writable during the call and
 /// not otherwise referenced.
-unsafe fn output<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn output<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         return Some(&mut []);
     }
@@ -208,7 +208,7 @@ unsafe fn output<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
 ///
 /// # Safety
 /// If `p` is not NULL it points to a NUL-terminated string valid during the call.
-unsafe fn string<'a>(p: *const c_char) -> Option<&'a CStr> {
+pub(crate) unsafe fn string<'a>(p: *const c_char) -> Option<&'a CStr> {
     if p.is_null() {
         None
     } else {
@@ -218,7 +218,7 @@ unsafe fn string<'a>(p: *const c_char) -> Option<&'a CStr> {
 }
 
 /// Formats a slice for a call trace (NULL when absent).
-fn list<T: Debug>(xs: Option<&[T]>) -> String {
+pub(crate) fn list<T: Debug>(xs: Option<&[T]>) -> String {
     xs.map_or("NULL".to_string(), |xs| format!("{xs:?}"))
 }
 

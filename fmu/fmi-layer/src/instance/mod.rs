@@ -86,6 +86,7 @@ use super::snapshot::{Snapshot, guid_hash};
 use super::variables::{Causality, Initial, ValueReference, VarType, Variability, Variable};
 
 mod co_simulation;
+mod fmi3;
 mod fmu_states;
 mod get_set;
 mod model_exchange;

@@ -1,0 +1,322 @@
+//! The FMI 3.0 modelDescription.xml, derived from the same [`ModelInfo`]
+//! as the FMI 2.0 one: [`model_description_fmi3_xml_of`].
+//!
+//! The table maps directly: a Real is a `<Float64>`, an Integer an
+//! `<Int32>`, a Boolean a `<Boolean>`, a String a `<String>` with a
+//! `<Start>` element; causality, variability and initial keep their
+//! keywords (FMI 3.0 has the same ones and the same legal combinations for
+//! what the table uses); units, log categories and the default experiment
+//! are written as for FMI 2.0. The differences FMI 3.0 makes:
+//! - the `instantiationToken` is the FMI 2.0 GUID of the same table;
+//! - the model identifier is given (the FMI 3.0 library is another file
+//!   than the FMI 2.0 one, so it has another name);
+//! - value references, not indices, identify variables in ModelStructure
+//!   (`<Output>`, `<ContinuousStateDerivative>`, `<InitialUnknown>`), and a
+//!   derivative's `derivative` attribute is its state's value reference;
+//! - FMI 3.0 requires exactly one independent variable: `time`, with the
+//!   value reference [`time_vr`] (one past the table). Outputs and
+//!   derivatives list it among their dependencies (the table's
+//!   dependencies are on inputs and states; time is added, an
+//!   over-approximation that is always safe);
+//! - no input derivatives: FMI 3.0 passes them as variables of their own,
+//!   which the table does not have, so `canInterpolateInputs` is false and
+//!   inputs are held over a step (what the FMI 2.0 archive does when no
+//!   derivative is set, as fmpy does).
+
+use std::collections::HashSet;
+
+use super::instance::{fmi3_type_name, time_vr};
+use crate::guid::guid_of;
+use crate::model_description::{XmlWriter, allowed_initials, format_f64, is_initial_unknown_in};
+use crate::model_exchange::info_of;
+use crate::slave::Slave;
+use crate::variables::{Causality, ModelInfo, Start, ValueReference, VarType, Variable};
+
+fn attr(key: &'static str, value: impl Into<String>) -> (&'static str, String) {
+    (key, value.into())
+}
+
+fn bool_attr(key: &'static str, value: bool) -> (&'static str, String) {
+    (key, if value { "true" } else { "false" }.to_owned())
+}
+
+fn list(vrs: &[ValueReference]) -> String {
+    vrs.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
+}
+
+/// Integer min/max are stored as `f64` in the table; written as integers.
+fn integer_bound(x: f64) -> String {
+    if x.fract() == 0.0 && x >= f64::from(i32::MIN) && x <= f64::from(i32::MAX) {
+        format!("{}", x as i64)
+    } else {
+        format_f64(x)
+    }
+}
+
+fn variable(w: &mut XmlWriter, vr: ValueReference, v: &Variable) {
+    let mut attrs = vec![attr("name", v.name), attr("valueReference", vr.to_string())];
+    if !v.description.is_empty() {
+        attrs.push(attr("description", v.description));
+    }
+    attrs.push(attr("causality", v.causality.keyword()));
+    attrs.push(attr("variability", v.variability.keyword()));
+    if let Some(initial) = v.initial
+        && !allowed_initials(v.causality, v.variability).is_empty()
+    {
+        attrs.push(attr("initial", initial.keyword()));
+    }
+    if v.var_type == VarType::Real {
+        if let Some(unit) = v.unit {
+            attrs.push(attr("unit", unit));
+        }
+        if let Some(display_unit) = v.display_unit {
+            attrs.push(attr("displayUnit", display_unit));
+        }
+    }
+    let bound = |x: f64| match v.var_type {
+        VarType::Integer => integer_bound(x),
+        _ => format_f64(x),
+    };
+    if matches!(v.var_type, VarType::Real | VarType::Integer) {
+        if let Some(min) = v.min {
+            attrs.push(attr("min", bound(min)));
+        }
+        if let Some(max) = v.max {
+            attrs.push(attr("max", bound(max)));
+        }
+    }
+    let mut string_start = None;
+    match v.start {
+        Some(Start::Real(x)) => attrs.push(attr("start", format_f64(x))),
+        Some(Start::Integer(x)) => attrs.push(attr("start", x.to_string())),
+        Some(Start::Boolean(x)) => attrs.push(bool_attr("start", x)),
+        Some(Start::String(x)) => string_start = Some(x),
+        None => {}
+    }
+    if let Some(state) = v.derivative {
+        attrs.push(attr("derivative", state.to_string()));
+    }
+    let element = fmi3_type_name(v.var_type);
+    match string_start {
+        Some(s) => {
+            w.open(element, &attrs);
+            w.empty("Start", &[attr("value", s)]);
+            w.close(element);
+        }
+        None => w.empty(element, &attrs),
+    }
+}
+
+/// One kind of ModelStructure element (`Output`, ...): one for each
+/// variable that `belongs`, with the dependencies `deps` names.
+fn unknowns(
+    w: &mut XmlWriter,
+    info: &ModelInfo,
+    element: &str,
+    belongs: impl Fn(ValueReference, &Variable) -> bool,
+    deps: impl Fn(&Variable) -> Vec<ValueReference>,
+) {
+    let count = info.variables.len();
+    for (vr, v) in (0u32..).zip(info.variables) {
+        if !belongs(vr, v) {
+            continue;
+        }
+        let mut d: Vec<ValueReference> = deps(v);
+        d.retain(|&k| (k as usize) < count || k == count as ValueReference);
+        d.sort_unstable();
+        d.dedup();
+        w.comment(v.name);
+        let mut attrs = vec![
+            attr("valueReference", vr.to_string()),
+            attr("dependencies", list(&d)),
+        ];
+        if !d.is_empty() {
+            attrs.push(attr(
+                "dependenciesKind",
+                vec!["dependent"; d.len()].join(" "),
+            ));
+        }
+        w.empty(element, &attrs);
+    }
+}
+
+/// The FMI 3.0 modelDescription.xml of model `S` with `model_identifier`
+/// (the name of its FMI 3.0 library): Co-Simulation, and Model Exchange
+/// when the model offers it. Deterministic: the same table gives the same
+/// bytes.
+pub fn model_description_fmi3_xml_of<S: Slave>(model_identifier: &str) -> String {
+    let info = S::info();
+    let me = info_of::<S>();
+    let time = time_vr::<S>();
+    let mut w = XmlWriter::new();
+    w.open_wrapped(
+        "fmiModelDescription",
+        &[
+            attr("fmiVersion", "3.0"),
+            attr("modelName", info.model_name),
+            attr("instantiationToken", guid_of::<S>()),
+            attr("description", info.description),
+            attr("version", info.version),
+            attr(
+                "generationTool",
+                crate::model_description::generation_tool(info),
+            ),
+            attr("variableNamingConvention", "flat"),
+        ],
+    );
+    if me.is_some() {
+        w.blank();
+        w.empty_wrapped(
+            "ModelExchange",
+            &[
+                attr("modelIdentifier", model_identifier),
+                bool_attr("needsExecutionTool", false),
+                bool_attr("canBeInstantiatedOnlyOncePerProcess", false),
+                bool_attr("canGetAndSetFMUState", true),
+                bool_attr("canSerializeFMUState", true),
+                bool_attr("providesDirectionalDerivative", false),
+                bool_attr("providesAdjointDerivatives", false),
+                bool_attr("needsCompletedIntegratorStep", true),
+            ],
+        );
+    }
+    w.blank();
+    w.empty_wrapped(
+        "CoSimulation",
+        &[
+            attr("modelIdentifier", model_identifier),
+            bool_attr("needsExecutionTool", false),
+            bool_attr("canBeInstantiatedOnlyOncePerProcess", false),
+            bool_attr("canGetAndSetFMUState", true),
+            bool_attr("canSerializeFMUState", true),
+            bool_attr("providesDirectionalDerivative", false),
+            bool_attr("providesAdjointDerivatives", false),
+            bool_attr("canHandleVariableCommunicationStepSize", true),
+            bool_attr("canInterpolateInputs", false),
+            attr("maxOutputDerivativeOrder", "0"),
+            bool_attr("providesIntermediateUpdate", false),
+            bool_attr("canReturnEarlyAfterIntermediateUpdate", false),
+            bool_attr("hasEventMode", false),
+        ],
+    );
+
+    let used: HashSet<&str> = info
+        .variables
+        .iter()
+        .filter_map(|v| v.unit)
+        .chain(std::iter::once("s"))
+        .collect();
+    let units: Vec<_> = info
+        .units
+        .iter()
+        .filter(|u| used.contains(u.name))
+        .collect();
+    if !units.is_empty() {
+        w.blank();
+        w.open("UnitDefinitions", &[]);
+        for unit in units {
+            w.open("Unit", &[attr("name", unit.name)]);
+            let b = unit.base;
+            let base_attrs: Vec<_> = [
+                ("kg", b.kg),
+                ("m", b.m),
+                ("s", b.s),
+                ("A", b.a),
+                ("K", b.k),
+                ("mol", b.mol),
+                ("cd", b.cd),
+                ("rad", b.rad),
+            ]
+            .iter()
+            .filter(|(_, e)| *e != 0)
+            .map(|(k, e)| (*k, e.to_string()))
+            .collect();
+            w.empty("BaseUnit", &base_attrs);
+            for du in unit.display_units {
+                let mut du_attrs =
+                    vec![attr("name", du.name), attr("factor", format_f64(du.factor))];
+                if du.offset != 0.0 {
+                    du_attrs.push(attr("offset", format_f64(du.offset)));
+                }
+                w.empty("DisplayUnit", &du_attrs);
+            }
+            w.close("Unit");
+        }
+        w.close("UnitDefinitions");
+    }
+
+    if !info.log_categories.is_empty() {
+        w.blank();
+        w.open("LogCategories", &[]);
+        for c in info.log_categories {
+            let mut attrs = vec![attr("name", c.name)];
+            if !c.description.is_empty() {
+                attrs.push(attr("description", c.description));
+            }
+            w.empty("Category", &attrs);
+        }
+        w.close("LogCategories");
+    }
+
+    w.blank();
+    let de = info.default_experiment;
+    w.empty(
+        "DefaultExperiment",
+        &[
+            attr("startTime", format_f64(de.start_time)),
+            attr("stopTime", format_f64(de.stop_time)),
+            attr("stepSize", format_f64(de.step_size)),
+        ],
+    );
+
+    w.blank();
+    w.open("ModelVariables", &[]);
+    let has_seconds = info.units.iter().any(|u| u.name == "s");
+    let mut time_attrs = vec![
+        attr("name", "time"),
+        attr("valueReference", time.to_string()),
+        attr("description", "Simulation time (the independent variable)"),
+        attr("causality", Causality::Independent.keyword()),
+        attr("variability", "continuous"),
+    ];
+    if has_seconds {
+        time_attrs.push(attr("unit", "s"));
+    }
+    w.empty("Float64", &time_attrs);
+    for (vr, v) in (0u32..).zip(info.variables) {
+        variable(&mut w, vr, v);
+    }
+    w.close("ModelVariables");
+
+    w.blank();
+    w.open("ModelStructure", &[]);
+    let with_time = |mut d: Vec<ValueReference>| {
+        d.push(time);
+        d
+    };
+    unknowns(
+        &mut w,
+        info,
+        "Output",
+        |_, v| v.causality == Causality::Output,
+        |v| with_time(v.step_dependencies(info.variables)),
+    );
+    unknowns(
+        &mut w,
+        info,
+        "ContinuousStateDerivative",
+        |_, v| v.derivative.is_some(),
+        |v| with_time(v.step_dependencies(info.variables)),
+    );
+    unknowns(
+        &mut w,
+        info,
+        "InitialUnknown",
+        |vr, _| is_initial_unknown_in(info, vr),
+        |v| v.initial_dependencies(info.variables),
+    );
+    w.close("ModelStructure");
+    w.blank();
+    w.close("fmiModelDescription");
+    w.finish()
+}
