@@ -53,8 +53,10 @@ def build_fmu(
     links: int | None = None,
     platforms: list[str] | None = None,
 ) -> Path:
-    """Builds fish.fmu (or, with ``model="controller"``, controller.fmu)
-    with the packager and returns its path.
+    """Builds fish.fmu (or, with ``model="controller"``, controller.fmu;
+    with ``model="fish_fmi3"`` or ``"controller_fmi3"`` their FMI 3.0
+    archives) with the
+    packager and returns its path.
 
     Runs ``cargo run --release -p fmu --bin <model>`` at the repository
     root (the same target directory rules as cargo: ``CARGO_TARGET_DIR``
@@ -63,8 +65,10 @@ def build_fmu(
     (``fish<n>links.fmu``, ``--links``); ``platforms`` limits the archive
     to those platforms (``--platforms``, every platform by default).
     """
-    if model not in ("fish", "controller"):
-        raise ValueError(f"the packager builds fish or controller, not {model!r}")
+    if model not in ("fish", "controller", "fish_fmi3", "controller_fmi3"):
+        raise ValueError(
+            f"the packager builds fish, controller, fish_fmi3 or controller_fmi3, not {model!r}"
+        )
     if links is not None and model != "fish":
         raise ValueError("only the fish has a number of tail links")
     cmd = ["cargo", "run", "--release", "-p", "fmu", "--bin", model, "--"]

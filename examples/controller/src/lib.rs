@@ -16,7 +16,11 @@ pub mod autopilot;
 pub mod slave;
 pub mod table;
 
-/// The C ABI of controller.so.
+/// The C ABI of controller.so (FMI 2.0), or with `CONTROLLER_FMI=3`
+/// (build.rs) of controller_fmi3.so (FMI 3.0).
 pub mod exports {
+    #[cfg(not(controller_fmi3))]
     fmi_layer::export_fmi2!(crate::slave::ControllerSlave);
+    #[cfg(controller_fmi3)]
+    fmi_layer::export_fmi3!(crate::slave::ControllerSlave);
 }
