@@ -106,6 +106,25 @@ pub fn controller_fmu() -> &'static Path {
     once(&FMU, "controller")
 }
 
+/// fish_fmi3.fmu (FMI 3.0), packaged for every platform it ships.
+pub fn fish_fmi3_fmu() -> &'static Path {
+    static FMU: OnceLock<Result<PathBuf, String>> = OnceLock::new();
+    once(&FMU, "fish_fmi3")
+}
+
+/// controller_fmi3.fmu (FMI 3.0), packaged for every platform it ships.
+pub fn controller_fmi3_fmu() -> &'static Path {
+    static FMU: OnceLock<Result<PathBuf, String>> = OnceLock::new();
+    once(&FMU, "controller_fmi3")
+}
+
+/// The folder of the FMI 3.0 headers that fmi-sys ships.
+pub fn fmi3_headers() -> PathBuf {
+    let dir = fmi2_headers().join("../../fmi-standard3/headers");
+    assert!(dir.join("fmi3Functions.h").is_file(), "{}", dir.display());
+    dir
+}
+
 /// The folder of the FMI 2.0 headers that fmi-sys ships (from `cargo
 /// metadata`, so the headers are the crate's, never a copy).
 pub fn fmi2_headers() -> PathBuf {
