@@ -12,8 +12,8 @@
 //!   environment (`FISH_FMI=3`), and must export exactly the 75 `fmi3*`
 //!   functions ([`FMI3_FUNCTIONS`]);
 //! - the binaries go to the FMI 3.0 platform-tuple folders
-//!   ([`fmi3_folder`]): `binaries/x86_64-linux/`, and the others only once
-//!   an FMI 3.0 binary of theirs is tested on its platform
+//!   ([`fmi3_folder`]): `binaries/x86_64-linux/`, `x86_64-windows/` and
+//!   `aarch64-linux/`, each tested on its platform
 //!   ([`FMI3_TESTED_PLATFORMS`]);
 //! - the reference result, its options and its input file go to `extra/`
 //!   under the FMI 3.0 identifier.
@@ -32,11 +32,12 @@ use crate::platforms::Platform;
 use crate::{ModelPackage, Options, binary, cdylib, docs, extra_docs, reference};
 
 /// The platforms (by their FMI 2.0 folder) whose FMI 3.0 library is built
-/// and tested on the platform itself: x86_64 Linux (fmpy, the Rust and
-/// Python tests). Windows and aarch64 Linux build for FMI 2.0 and are
-/// tested under wine and qemu there; their FMI 3.0 libraries are not
-/// tested yet, so not shipped.
-pub const FMI3_TESTED_PLATFORMS: &[&str] = &["linux64"];
+/// and tested on the platform: x86_64 Linux natively (fmpy, the Rust, C
+/// and Python tests), x86_64 Windows under wine and aarch64 Linux under
+/// qemu-user (tests/ffi_c_fmi3.rs runs the C importer tests/c/cosim3.c on
+/// each and compares the outputs with x86_64 Linux's). A platform is
+/// listed here only with such a test.
+pub const FMI3_TESTED_PLATFORMS: &[&str] = &["linux64", "win64", "aarch64-linux"];
 
 /// The FMI 3.0 folder of a platform under `binaries/` (the platform tuple
 /// of FMI 3.0 section 2.5.1.1).
@@ -243,12 +244,14 @@ mod tests {
     }
 
     #[test]
-    fn only_tested_platforms_are_built_for_fmi3() {
+    fn every_platform_is_tested_for_fmi3_and_built() {
         let all = crate::parse_args(&[]).expect("no arguments");
-        let chosen = fmi3_platforms(&all, false).expect("linux");
-        assert_eq!(chosen.len(), 1);
-        assert_eq!(chosen[0].folder, "linux64");
+        let chosen = fmi3_platforms(&all, false).expect("all");
+        assert_eq!(chosen.len(), PLATFORMS.len());
         let win = crate::parse_args(&["--platforms".into(), "win64".into()]).expect("win64");
-        assert!(fmi3_platforms(&win, true).is_err());
+        assert_eq!(
+            fmi3_platforms(&win, true).expect("win64")[0].folder,
+            "win64"
+        );
     }
 }
