@@ -353,7 +353,9 @@ pub unsafe fn instantiate_scheduled_execution<S: Slave>(
 /// it stays for the importer to free later; never in this layer's table).
 ///
 /// # Safety
-/// `c` as for [`instance`]; not used again after a successful call.
+/// `c` is NULL or an instance made by this module for `S`, not yet
+/// freed, with no other reference to it alive; not used again after a
+/// successful call.
 pub unsafe fn free_instance<S: Slave>(c: fmi3Instance) {
     // SAFETY: per this function's contract.
     let status = unsafe {
@@ -374,7 +376,7 @@ pub unsafe fn free_instance<S: Slave>(c: fmi3Instance) {
 /// fmi3SetDebugLogging.
 ///
 /// # Safety
-/// `c` as for [`instance`]; `categories` is NULL or holds `n` strings.
+/// `c` as for [`free_instance`]; `categories` is NULL or holds `n` strings.
 pub unsafe fn set_debug_logging<S: Slave>(
     c: fmi3Instance,
     logging_on: fmi3Boolean,

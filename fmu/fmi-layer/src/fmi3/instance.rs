@@ -86,7 +86,7 @@ const RENAMED: &[(&str, &str)] = &[
 
 /// `message` with every FMI 2.0 name (`fmi2` and the letters and digits
 /// that follow) replaced by the FMI 3.0 name of the same job: from
-/// [`RENAMED`], else the same name with `fmi3`.
+/// a table of the renamed ones, else the same name with `fmi3`.
 pub fn fmi3_names(message: &str) -> String {
     let mut out = String::with_capacity(message.len());
     let mut rest = message;
