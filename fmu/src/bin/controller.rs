@@ -15,7 +15,7 @@ pub const CONTROLLER: ModelPackage = ModelPackage {
     package: "controller",
     lib_name: "controller",
     dir: Some("examples/controller"),
-    build_env: &[],
+    build_env: &[("CONTROLLER_FMI", "2")],
     regenerate_xml: "UPDATE_MODEL_DESCRIPTION=1 cargo test --release -p controller",
     doc_template: include_str!("../../../examples/controller/documentation/index.html"),
     docs_dir: "examples/controller/documentation",

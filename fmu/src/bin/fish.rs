@@ -21,7 +21,7 @@ pub const FISH: ModelPackage = ModelPackage {
     package: "fish-fmu",
     lib_name: "fish",
     dir: Some("."),
-    build_env: &[("FISH_TAIL_LINKS", "2")],
+    build_env: &[("FISH_TAIL_LINKS", "2"), ("FISH_FMI", "2")],
     regenerate_xml: "UPDATE_MODEL_DESCRIPTION=1 cargo test --release --test model_description",
     doc_template: include_str!("../../documentation/index.html"),
     docs_dir: "fmu/documentation",
@@ -46,7 +46,7 @@ fn package(links: usize, options: &Options) -> Result<std::path::PathBuf, String
             match links {
                 2 => fmu::package::<FishSlave>(&FISH, options),
                 $($n => fmu::package::<FishSlaveOf<table::$module::Table>>(
-                    &with_links(&[("FISH_TAIL_LINKS", stringify!($n))]),
+                    &with_links(&[("FISH_TAIL_LINKS", stringify!($n)), ("FISH_FMI", "2")]),
                     options,
                 ),)*
                 n => Err(format!("--links {n}: the packager builds fish with 1 to 8 tail links")),
