@@ -44,7 +44,8 @@ def test_the_archive_validates_and_is_fmi3(fmi3_path):
     # fmpy keeps FMI 2.0's spelling for both versions' attributes.
     assert md.coSimulation.canGetAndSetFMUstate
     assert md.coSimulation.canSerializeFMUstate
-    assert not md.coSimulation.providesDirectionalDerivative
+    assert md.coSimulation.providesDirectionalDerivative
+    assert md.modelExchange.providesDirectionalDerivative
 
 
 def test_it_has_fish_fmus_variables_and_guid(fmu_path, fmi3_path):
@@ -161,6 +162,46 @@ def test_fmu_states_round_trip_in_memory_and_serialized(fish3):
     assert f.getFloat64([fish3.vr["time"]])[0] == last
     f.freeFMUState(back)
     f.terminate()
+
+
+def test_directional_derivatives_are_fish_fmus_bit_for_bit(fmu_path, fish3):
+    # fmi3GetDirectionalDerivative is the FMI 2.0 instance's
+    # (python/tests/test_directional_derivatives.py checks that one against
+    # central differences): after the same steps, the same unknowns against
+    # the same knowns and seeds give the same bits; a seed count other than
+    # the knowns' is a logged error.
+    from fmpy.fmi2 import FMU2Slave
+
+    unknowns = ["thrust", "side_force", "theta1", "servo_torque2", "der(u)"]
+    knowns = ["tail_offset", "servo_voltage", "tbf"]
+    seed = [1.0, 0.25, -0.5]
+    md2 = read_model_description(str(fmu_path))
+    dir2 = extract(str(fmu_path))
+    f2 = FMU2Slave(guid=md2.guid, unzipDirectory=dir2, modelIdentifier="fish",
+                   instanceName="t2")
+    f2.instantiate()
+    f2.setupExperiment(startTime=0.0)
+    f2.enterInitializationMode()
+    f2.exitInitializationMode()
+    f3 = fish3.fmu
+    f3.enterInitializationMode(startTime=0.0)
+    f3.exitInitializationMode()
+    t, h = 0.0, 0.01
+    for _ in range(120):
+        f2.doStep(t, h)
+        f3.doStep(t, h)
+        t += h
+    vr = fish3.vr
+    d2 = f2.getDirectionalDerivative([vr[n] for n in unknowns], [vr[n] for n in knowns], seed)
+    d3 = f3.getDirectionalDerivative([vr[n] for n in unknowns], [vr[n] for n in knowns], seed)
+    assert np.array(d3).tobytes() == np.array(d2).tobytes()
+    assert any(abs(d) > 1e-6 for d in d3)
+    f2.terminate()
+    f2.freeInstance()
+    shutil.rmtree(dir2, ignore_errors=True)
+    with pytest.raises(Exception):
+        f3.getDirectionalDerivative([vr["thrust"]], [vr["tbf"]], [1.0, 2.0])
+    assert any("nSeed is 2 but nKnowns is 1" in m for _, m in fish3.messages), fish3.messages
 
 
 def test_a_call_in_the_wrong_state_is_a_logged_error(fish3):

@@ -416,3 +416,70 @@ fn instantiation_checks_the_token_and_refuses_event_mode() {
     assert!(messages[1].2.contains("eventModeUsed is true"));
     assert_eq!(messages[0].0, ERROR);
 }
+
+#[test]
+fn directional_derivatives_are_the_models_with_fmi3_counts() {
+    // The lag's analytic Jacobian through fmi3GetDirectionalDerivative: in
+    // Model Exchange d der(y) = (du - dy) / T against the input u and the
+    // state y (T = 0.5), and d(ky) = k dy; a seed count other than the
+    // knowns' and a call before initialization are errors, logged.
+    let dy_vr = LagVar::Dy.vr();
+    let ky_vr = LagVar::Ky.vr();
+    let f = Fmu::new(true);
+    let mut out = [f64::NAN; 2];
+    // SAFETY: a live instance and arrays of the given lengths.
+    unsafe {
+        assert_eq!(
+            fmi3GetDirectionalDerivative(
+                f.c,
+                [dy_vr].as_ptr(),
+                1,
+                [U].as_ptr(),
+                1,
+                [1.0].as_ptr(),
+                1,
+                out.as_mut_ptr(),
+                1
+            ),
+            ERROR
+        );
+    }
+    assert!(f.logged("fmi3GetDirectionalDerivative: Illegal call sequence"));
+    let f = Fmu::new(true);
+    f.init(0.0);
+    let k = f.get(LagVar::Gain.vr());
+    // SAFETY: as above.
+    unsafe {
+        assert_eq!(fmi3EnterContinuousTimeMode(f.c), OK);
+        assert_eq!(
+            fmi3GetDirectionalDerivative(
+                f.c,
+                [dy_vr, ky_vr].as_ptr(),
+                2,
+                [U, Y].as_ptr(),
+                2,
+                [1.0, 0.25].as_ptr(),
+                2,
+                out.as_mut_ptr(),
+                2
+            ),
+            OK
+        );
+        assert_eq!(out, [(1.0 - 0.25) / 0.5, k * 0.25]);
+        assert_eq!(
+            fmi3GetDirectionalDerivative(
+                f.c,
+                [dy_vr].as_ptr(),
+                1,
+                [U].as_ptr(),
+                1,
+                [1.0, 2.0].as_ptr(),
+                2,
+                out.as_mut_ptr(),
+                1
+            ),
+            ERROR
+        );
+    }
+    assert!(f.logged("nSeed is 2 but nKnowns is 1"));
+}

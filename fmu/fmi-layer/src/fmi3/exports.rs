@@ -1228,20 +1228,27 @@ macro_rules! export_fmi3 {
         )]
         pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
             instance: fmi3Instance,
-            _unknowns: *const fmi3ValueReference,
-            _nUnknowns: usize,
-            _knowns: *const fmi3ValueReference,
-            _nKnowns: usize,
-            _seed: *const fmi3Float64,
-            _nSeed: usize,
-            _sensitivity: *mut fmi3Float64,
-            _nSensitivity: usize,
+            unknowns: *const fmi3ValueReference,
+            nUnknowns: usize,
+            knowns: *const fmi3ValueReference,
+            nKnowns: usize,
+            seed: *const fmi3Float64,
+            nSeed: usize,
+            sensitivity: *mut fmi3Float64,
+            nSensitivity: usize,
         ) -> fmi3Status {
             // SAFETY: the importer upholds fmi3GetDirectionalDerivative's contract.
             unsafe {
-                $crate::fmi3::ffi::derivative_call::<$model>(
+                $crate::fmi3::ffi::get_directional_derivative::<$model>(
                     instance,
-                    $crate::fmi3::machine::Call3::GetDirectionalDerivative,
+                    unknowns,
+                    nUnknowns,
+                    knowns,
+                    nKnowns,
+                    seed,
+                    nSeed,
+                    sensitivity,
+                    nSensitivity,
                 )
             }
         }

@@ -819,18 +819,64 @@ pub unsafe fn variable_dependencies<S: Slave>(
     unsafe { with_instance::<S>(c, call, body) }
 }
 
-/// fmi3GetDirectionalDerivative and fmi3GetAdjointDerivative: refused.
+/// fmi3GetDirectionalDerivative: the slices, the trace, NULL arrays
+/// refused, then [`Instance3::get_directional_derivative`].
+///
+/// # Safety
+/// `c` as for [`free_instance`]; each array is NULL or holds its count of
+/// elements.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn get_directional_derivative<S: Slave>(
+    c: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    n_unknowns: usize,
+    knowns: *const fmi3ValueReference,
+    n_knowns: usize,
+    seed: *const fmi3Float64,
+    n_seed: usize,
+    sensitivity: *mut fmi3Float64,
+    n_sensitivity: usize,
+) -> fmi3Status {
+    const CALL: Call3 = Call3::GetDirectionalDerivative;
+    let body = |i: &mut Instance3<S>| {
+        // SAFETY: per this function's contract.
+        let (unknowns, knowns, seed, sensitivity) = unsafe {
+            (
+                input(unknowns, n_unknowns),
+                input(knowns, n_knowns),
+                input(seed, n_seed),
+                output(sensitivity, n_sensitivity),
+            )
+        };
+        i.trace(|| {
+            format!(
+                "{}(unknowns={}, knowns={}, seed={})",
+                CALL.name(),
+                list(unknowns),
+                list(knowns),
+                list(seed)
+            )
+        });
+        match (unknowns, knowns, seed, sensitivity) {
+            (Some(u), Some(k), Some(s), Some(out)) => i.get_directional_derivative(u, k, s, out),
+            (None, ..) => i.argument_error(CALL, "unknowns[] is NULL"),
+            (_, None, ..) => i.argument_error(CALL, "knowns[] is NULL"),
+            (_, _, None, _) => i.argument_error(CALL, "seed[] is NULL"),
+            (.., None) => i.argument_error(CALL, "sensitivity[] is NULL"),
+        }
+    };
+    // SAFETY: per this function's contract.
+    unsafe { with_instance::<S>(c, CALL, body) }
+}
+
+/// fmi3GetAdjointDerivative: refused.
 ///
 /// # Safety
 /// `c` as for [`free_instance`].
 pub unsafe fn derivative_call<S: Slave>(c: fmi3Instance, call: Call3) -> fmi3Status {
     let body = |i: &mut Instance3<S>| {
         i.trace(|| format!("{}(...)", call.name()));
-        if call == Call3::GetAdjointDerivative {
-            i.get_adjoint_derivative()
-        } else {
-            i.get_directional_derivative()
-        }
+        i.get_adjoint_derivative()
     };
     // SAFETY: per this function's contract.
     unsafe { with_instance::<S>(c, call, body) }

@@ -25,10 +25,11 @@
 //! - **Types without variables** (Float32, the integer types but Int32,
 //!   Binary, Clock): a call with no value references is fmi3OK, any value
 //!   reference is refused with fmi3Error naming its type.
+//! - **Directional derivatives** are the FMI 2.0 instance's, for a model
+//!   that provides them (nSeed = nKnowns and nSensitivity = nUnknowns).
 //! - **Not provided, refused with fmi3Error and a message where the
-//!   standard allows the call:** directional and adjoint derivatives
-//!   (`providesDirectionalDerivative` and `providesAdjointDerivatives` are
-//!   false), Configuration Mode (no structural parameters), clocks and
+//!   standard allows the call:** adjoint derivatives
+//!   (`providesAdjointDerivatives` is false), Configuration Mode (no structural parameters), clocks and
 //!   fmi3EvaluateDiscreteStates (no clocks), output derivatives
 //!   (`maxOutputDerivativeOrder` 0), fmi3GetNumberOfVariableDependencies and
 //!   fmi3GetVariableDependencies (the dependencies are in
@@ -615,12 +616,49 @@ impl<S: Slave> Instance3<S> {
 
     // ---- what is not provided -------------------------------------------
 
-    /// fmi3GetDirectionalDerivative.
-    pub fn get_directional_derivative(&mut self) -> Status {
-        self.not_provided(
-            Call3::GetDirectionalDerivative,
-            "providesDirectionalDerivative is false in modelDescription.xml",
-        )
+    /// fmi3GetDirectionalDerivative: `sensitivity = J seed`, the FMI 2.0
+    /// instance's directional derivative (the same unknowns and knowns,
+    /// checks and model, [`Slave::directional_derivative`]), after the FMI
+    /// 3.0 state check. Every variable is a scalar, so nSeed must equal
+    /// nKnowns and nSensitivity nUnknowns. Not provided (fmi3Error) for a
+    /// model without [`Slave::PROVIDES_DIRECTIONAL_DERIVATIVE`].
+    pub fn get_directional_derivative(
+        &mut self,
+        unknowns: &[ValueReference],
+        knowns: &[ValueReference],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Status {
+        const CALL: Call3 = Call3::GetDirectionalDerivative;
+        if !S::PROVIDES_DIRECTIONAL_DERIVATIVE {
+            return self.not_provided(
+                CALL,
+                "providesDirectionalDerivative is false in modelDescription.xml",
+            );
+        }
+        if let Err(s) = self.check(CALL) {
+            return s;
+        }
+        for (what, n, of, m) in [
+            ("nSeed", seed.len(), "nKnowns", knowns.len()),
+            (
+                "nSensitivity",
+                sensitivity.len(),
+                "nUnknowns",
+                unknowns.len(),
+            ),
+        ] {
+            if n != m {
+                return self.argument_error(
+                    CALL,
+                    &format!(
+                        "{what} is {n} but {of} is {m} (every variable of this FMU is a scalar)"
+                    ),
+                );
+            }
+        }
+        self.inner
+            .get_directional_derivative(unknowns, knowns, seed, sensitivity)
     }
 
     /// fmi3GetAdjointDerivative.

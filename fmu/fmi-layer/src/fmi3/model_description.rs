@@ -174,7 +174,10 @@ pub fn model_description_fmi3_xml_of<S: Slave>(model_identifier: &str) -> String
                 bool_attr("canBeInstantiatedOnlyOncePerProcess", false),
                 bool_attr("canGetAndSetFMUState", true),
                 bool_attr("canSerializeFMUState", true),
-                bool_attr("providesDirectionalDerivative", false),
+                bool_attr(
+                    "providesDirectionalDerivative",
+                    S::PROVIDES_DIRECTIONAL_DERIVATIVE,
+                ),
                 bool_attr("providesAdjointDerivatives", false),
                 bool_attr("needsCompletedIntegratorStep", true),
             ],
@@ -189,7 +192,10 @@ pub fn model_description_fmi3_xml_of<S: Slave>(model_identifier: &str) -> String
             bool_attr("canBeInstantiatedOnlyOncePerProcess", false),
             bool_attr("canGetAndSetFMUState", true),
             bool_attr("canSerializeFMUState", true),
-            bool_attr("providesDirectionalDerivative", false),
+            bool_attr(
+                "providesDirectionalDerivative",
+                S::PROVIDES_DIRECTIONAL_DERIVATIVE,
+            ),
             bool_attr("providesAdjointDerivatives", false),
             bool_attr("canHandleVariableCommunicationStepSize", true),
             bool_attr("canInterpolateInputs", false),
