@@ -62,6 +62,7 @@ fn the_hand_written_seeds_and_their_mutations_replay_clean() {
     assert!(total.deserialize_refused >= 8, "{total:?}");
     // Model Exchange: the integrator's loop gets derivatives.
     assert!(total.derivatives_ok >= 5, "{total:?}");
+    assert!(total.directional_ok >= 1, "{total:?}");
     // Seeded mutations of the seeds (a byte changed, inserted or removed
     // at a pseudo-random place), as libFuzzer's first mutations would be.
     let mut more = driver::Stats::default();

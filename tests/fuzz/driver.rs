@@ -89,6 +89,8 @@ pub struct Stats {
     pub state_checks: u64,
     /// fmi2GetDerivatives calls (Model Exchange) that returned fmi2OK.
     pub derivatives_ok: u64,
+    /// fmi2GetDirectionalDerivative calls that returned fmi2OK.
+    pub directional_ok: u64,
 }
 
 impl Stats {
@@ -102,6 +104,7 @@ impl Stats {
         self.deserialize_refused += o.deserialize_refused;
         self.state_checks += o.state_checks;
         self.derivatives_ok += o.derivatives_ok;
+        self.directional_ok += o.directional_ok;
     }
 }
 
@@ -608,6 +611,33 @@ impl Driver {
                 );
                 if st == OK {
                     assert!(nominal[..n].iter().all(|v| v.is_finite() && *v > 0.0));
+                }
+                // fmi2GetDirectionalDerivative (a query): up to 3 unknowns
+                // and 3 knowns of any value reference, any seeds.
+                let nu = usize::from(inp.u8()? % 4);
+                let unknowns: Vec<u32> = (0..nu).map(|_| inp.vr()).collect::<Option<_>>()?;
+                let nk = usize::from(inp.u8()? % 4);
+                let knowns: Vec<u32> = (0..nk).map(|_| inp.vr()).collect::<Option<_>>()?;
+                let seeds: Vec<f64> = (0..nk).map(|_| inp.real()).collect::<Option<_>>()?;
+                let mut dv = vec![0.0; nu];
+                // SAFETY: arrays of nu, nk and nk elements.
+                let st = self.call(c, "fmi2GetDirectionalDerivative", Kind::Query, || unsafe {
+                    x::fmi2GetDirectionalDerivative(
+                        c,
+                        unknowns.as_ptr(),
+                        nu,
+                        knowns.as_ptr(),
+                        nk,
+                        seeds.as_ptr(),
+                        dv.as_mut_ptr(),
+                    )
+                });
+                if st == OK {
+                    self.stats.directional_ok += 1;
+                    assert!(
+                        dv.iter().all(|v| v.is_finite()),
+                        "fmi2GetDirectionalDerivative answered fmi2OK with {dv:?}"
+                    );
                 }
             }
         }
@@ -1383,7 +1413,19 @@ pub fn seeds() -> Vec<Vec<u8>> {
             me(2, vec![]),
             set_state(0),
             me(2, vec![]),
-            me(7, vec![]), // no event indicators; the nominals
+            // No event indicators; the nominals; the directional
+            // derivative of der(u) and the thrust against tail_offset and
+            // the wave phase (a state).
+            me(
+                7,
+                [
+                    vec![2, Var::DerU.vr() as u8, Var::Thrust.vr() as u8, 2],
+                    vec![Var::TailOffset.vr() as u8, Var::Phase.vr() as u8],
+                    real(1.0),
+                    real(0.5),
+                ]
+                .concat(),
+            ),
             me(4, vec![]),
             me(5, vec![]),
             me(6, vec![]),
