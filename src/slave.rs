@@ -3,6 +3,7 @@
 //! the bindings of the table, [`crate::table`]), the step's errors as FMI
 //! statuses, and the model's FMU state as bytes.
 
+use crate::model::clock::Clock;
 use crate::model::command::CommandHold;
 use crate::model::tail::Link;
 use crate::model::{Fish, Inputs, ModelError, Params};
@@ -94,12 +95,13 @@ fn write_states<T: TailTable>(y: &[f64], values: &mut Values) {
     }
 }
 
-/// Bytes of the serialized model: a version, the time, the grid origin,
-/// the state vector and the servos' held command (a byte 0 for none, or 1,
-/// the index of its update instant and one reference per joint),
-/// little-endian (the parameters travel in the Values). Version 2 added the
-/// held command.
-const SERIAL_VERSION: u32 = 2;
+/// Bytes of the serialized model: a version, the clock (the time, its
+/// carry and the grid origin), the state vector and the servos' held
+/// command (a byte 0 for none, or 1, the index of its update instant and
+/// one reference per joint), little-endian (the parameters travel in the
+/// Values). Version 2 added the held command, version 3 the clock's carry
+/// (the compensated sum of the time, module `model::clock`).
+const SERIAL_VERSION: u32 = 3;
 
 impl<T: TailTable> Slave for FishSlaveOf<T> {
     fn info() -> &'static ModelInfo {
@@ -198,8 +200,10 @@ impl<T: TailTable> Slave for FishSlaveOf<T> {
 
     fn serialize(&self, out: &mut Vec<u8>) {
         out.extend_from_slice(&SERIAL_VERSION.to_le_bytes());
-        out.extend_from_slice(&self.fish.time().to_le_bytes());
-        out.extend_from_slice(&self.fish.grid_origin().to_le_bytes());
+        let clock = self.fish.clock();
+        out.extend_from_slice(&clock.time().to_le_bytes());
+        out.extend_from_slice(&clock.carry().to_le_bytes());
+        out.extend_from_slice(&clock.grid_origin().to_le_bytes());
         let y = self.fish.state();
         out.extend_from_slice(&(y.len() as u64).to_le_bytes());
         for v in y {
@@ -226,6 +230,7 @@ impl<T: TailTable> Slave for FishSlaveOf<T> {
             ));
         }
         let time = f64::from_le_bytes(reader.take()?);
+        let carry = f64::from_le_bytes(reader.take()?);
         let grid_origin = f64::from_le_bytes(reader.take()?);
         let len = u64::from_le_bytes(reader.take()?);
         let mut fish = fish_from::<T>(values)?;
@@ -257,10 +262,13 @@ impl<T: TailTable> Slave for FishSlaveOf<T> {
                 reader.0.len()
             ));
         }
-        if !(time.is_finite() && grid_origin.is_finite()) {
-            return Err("non-finite time in the fish state".into());
-        }
-        fish.restore_clock(time, grid_origin);
+        let clock = Clock::restored(time, carry, grid_origin).ok_or_else(|| {
+            format!(
+                "the fish state's clock (time {time} s, carry {carry} s, grid origin \
+                 {grid_origin} s) is not finite or its carry exceeds an ulp of the time"
+            )
+        })?;
+        fish.restore_clock(clock);
         fish.restore_command(hold).map_err(|e| e.to_string())?;
         let (inputs, _) = inputs_from::<T>(values);
         fish.set_state(&y, &inputs).map_err(|e| e.to_string())?;
@@ -300,13 +308,17 @@ impl<T: TailTable> ModelExchange for FishSlaveOf<T> {
     fn derivatives(&mut self, values: &Values, t: f64, dx: &mut [f64]) -> Result<(), StepError> {
         check_model_exchange(&self.fish)?;
         let (inputs, _) = inputs_from::<T>(values);
-        at_time(&mut self.fish, t, |fish| fish.derivative(&inputs, dx)).map_err(step_error)
+        self.fish
+            .at_time(t, |fish| fish.derivative(&inputs, dx))
+            .map_err(step_error)
     }
 
     fn outputs(&mut self, values: &mut Values, t: f64) -> Result<(), StepError> {
         check_model_exchange(&self.fish)?;
         let (inputs, _) = inputs_from::<T>(values);
-        at_time(&mut self.fish, t, |fish| fish.evaluate(&inputs)).map_err(step_error)?;
+        self.fish
+            .at_time(t, |fish| fish.evaluate(&inputs))
+            .map_err(step_error)?;
         T::write_outputs(self.fish.outputs(), values);
         write_states::<T>(self.fish.state(), values);
         Ok(())
@@ -314,19 +326,6 @@ impl<T: TailTable> ModelExchange for FishSlaveOf<T> {
 }
 
 /// Reads fixed-size fields from a byte slice, failing on truncation.
-/// Runs `f` on `fish` at time `t` and puts the fish's clock back. In Model
-/// Exchange the layer owns the time (fmi2SetTime, saved in its FMU states),
-/// and the derivatives and outputs are queries: they must leave the FMU
-/// state as it was, and the fish's clock is part of it (Co-Simulation's
-/// time). The dynamics are autonomous, so the time only labels the outputs.
-fn at_time<R>(fish: &mut Fish, t: f64, f: impl FnOnce(&mut Fish) -> R) -> R {
-    let clock = fish.time();
-    fish.set_current_time(t);
-    let result = f(fish);
-    fish.set_current_time(clock);
-    result
-}
-
 struct Reader<'a>(&'a [u8]);
 
 impl Reader<'_> {

@@ -333,11 +333,42 @@ fn a_fish_split_at_master_times_matches_one_call_through_a_snapshot() {
     let mut a = fish(params);
     a.advance(&inputs, 0.5).expect("finite");
     let saved = a.state().to_vec();
-    let (time, origin) = (a.time(), a.grid_origin());
+    let clock = a.clock();
     a.advance(&inputs, 0.5).expect("finite");
     let mut b: Fish = fish(params);
     b.set_state(&saved, &inputs).expect("valid");
-    b.restore_clock(time, origin);
+    b.restore_clock(clock);
     b.advance(&inputs, 0.5).expect("finite");
     assert_eq!(a.state(), b.state());
+}
+
+#[test]
+fn a_long_swim_in_master_steps_stays_on_the_grid() {
+    // A master that advances by 10 ms again and again: every advance is
+    // 10 whole RK4 steps of 1 ms, 4 evaluations each (plus the output
+    // refresh, which the memo answers from the last stage), so exactly 40
+    // evaluations per advance, also after 100 s. A time summed naively
+    // drifts off the grid by more than the snap tolerance and ends the
+    // advances in sliver steps: 42.00 per advance at 100 s, 42.87 at
+    // 1,000 s before the clock's compensated sum (BENCHMARKS.md section 6,
+    // `examples/profile_advance`). Debug builds swim 10 s only.
+    let settle = if DEBUG { 1_000 } else { 10_000 };
+    let inputs = Inputs::DEFAULT;
+    let mut f = fish(Params::DEFAULT);
+    for _ in 0..settle {
+        f.advance(&inputs, 0.01).expect("finite");
+    }
+    let before = f.evaluations();
+    for _ in 0..100 {
+        f.advance(&inputs, 0.01).expect("finite");
+    }
+    assert_eq!(f.evaluations() - before, 100 * 40);
+    // The time is the correctly rounded sum of the steps (which is the
+    // product here, within half an ulp).
+    let exact = (settle + 100) as f64 * 0.01;
+    assert!(
+        (f.time() - exact).abs() <= f64::EPSILON * exact,
+        "t = {}",
+        f.time()
+    );
 }

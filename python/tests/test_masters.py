@@ -76,12 +76,15 @@ def test_start_values_reach_the_fish_as_through_fmpy(fmu_path, master):
     assert not np.array_equal(run["x"], default["x"])
 
 
-def test_ecos_adds_up_its_time_and_leaves_the_fish_grid_late_in_the_run(
+def test_ecos_adds_up_its_time_and_the_fish_clock_keeps_it_on_the_grid(
         fmu_path, fmpy_alone, defaults):
-    # Ecos keeps time as t += h. fish.fmu integrates from its own time, the
-    # sum of the h it is given, so under Ecos it runs on the added-up clock
-    # (0.01 summed 3000 times is 30.00000000000189), under fmpy on
-    # differences of k * dt, which telescope back onto the grid.
+    # Ecos keeps time as t += h and passes h = 0.01 every step (0.01 summed
+    # 3000 times is 30.00000000000189); fmpy passes differences of k * dt,
+    # which telescope back onto the grid. fish.fmu integrates from its own
+    # clock, the compensated sum of the h it is given (src/model/clock.rs),
+    # which is the correctly rounded k * fl(0.01) for Ecos's constant h as
+    # for fmpy's: both runs take the same internal steps, so Ecos is fmpy
+    # bit for bit over the whole 30 s.
     run = masters.ecos_fish(fmu_path)
     n = len(run) - 1
     clock = masters.summed_clock(n, 0.01)
@@ -90,25 +93,18 @@ def test_ecos_adds_up_its_time_and_leaves_the_fish_grid_late_in_the_run(
     # And on fmpy's clock it is fmpy.
     assert_bitwise(masters.stepped_fish(fmu_path, masters.grid_clock(n, 0.01)), fmpy_alone,
                    "fmpy and its clock")
-    # The two agree until the added-up time is off the grid t_k = k dt by
-    # more than the fish's snap tolerance, at one end of a step: from then
-    # on a step starts or ends a sliver (about 1e-12 s) off the grid, and
-    # the results differ in their last digits.
+    # The plain sum does leave the grid t_k = k dt by more than the fish's
+    # snap tolerance during the run (at row 2445, docs/MASTERS.md), where a
+    # naively summed clock would start sliver steps and differ in the last
+    # digits...
     dt = defaults["internal_step"]
     t = np.array([0.0] + [t + h for t, h in clock])
     k = np.arange(n + 1)
     tol = GRID_SNAP * dt + 4 * np.finfo(float).eps * np.abs(t)
     off = np.abs(t - k * 0.01) > tol
-    first_off = int(np.argmax(off))
-    assert off.any() and 0 < first_off < n
-    diff = masters.differences(run, fmpy_alone)
-    first = min(d[1] for d in diff.values() if d[1] is not None)
-    assert first == first_off, (first, first_off, t[first_off] - first_off * 0.01)
-    assert_bitwise(run[:first], fmpy_alone[:first], "Ecos before its clock leaves the grid")
-    # How much: below 1e-10 of each signal's range over the 30 s.
-    for name, (worst, _) in diff.items():
-        span = np.ptp(fmpy_alone[name])
-        assert worst < 1e-10 * span, (name, worst, span)
+    assert off.any() and 0 < int(np.argmax(off)) < n
+    # ... and the compensated clock does not: Ecos equals fmpy throughout.
+    assert_bitwise(run, fmpy_alone, "Ecos, 30 s")
 
 
 # ---- the SSP ---------------------------------------------------------------

@@ -53,6 +53,7 @@ use nalgebra::DMatrix;
 
 use super::adaptive::{AdaptiveError, Dopri5};
 use super::body::Body;
+use super::clock::Clock;
 use super::command::{self, CommandHold};
 use super::dynamics::{Dynamics, joint_references};
 use super::integrator::{OdeSystem, Rk4};
@@ -71,10 +72,8 @@ pub use super::outputs::{JointOutput, Outputs};
 #[derive(Debug, Clone)]
 pub struct Fish {
     body: Body,
-    /// Time \[s\].
-    time: f64,
-    /// Origin of the internal time grid \[s\].
-    grid_origin: f64,
+    /// The time and the origin of the internal step grid.
+    clock: Clock,
     /// State y (see [`Layout`]).
     state: Vec<f64>,
     /// Copy of the state at the start of an advance, to undo a failed one.
@@ -109,8 +108,7 @@ impl Fish {
         let layout = Layout { n };
         let mut fish = Fish {
             body,
-            time: 0.0,
-            grid_origin: 0.0,
+            clock: Clock::starting_at(0.0),
             state: vec![0.0; layout.len()],
             backup: vec![0.0; layout.len()],
             rk4: Rk4::new(layout.len()),
@@ -136,8 +134,7 @@ impl Fish {
     /// updates t_k = t_0 + k T_u; the held command is sampled anew at the
     /// next advance.
     pub fn set_time(&mut self, t: f64) {
-        self.time = t;
-        self.grid_origin = t;
+        self.clock = Clock::starting_at(t);
         self.command = None;
     }
 
@@ -159,15 +156,19 @@ impl Fish {
 
     /// Origin of the internal step grid \[s\].
     pub fn grid_origin(&self) -> f64 {
-        self.grid_origin
+        self.clock.grid_origin()
     }
 
-    /// Restores the clock (time and grid origin), as saved with an FMU
-    /// state; the held command is cleared (restore it with
-    /// [`Fish::restore_command`]).
-    pub fn restore_clock(&mut self, time: f64, grid_origin: f64) {
-        self.time = time;
-        self.grid_origin = grid_origin;
+    /// The clock: the time, its carry and the grid origin, to be saved
+    /// with an FMU state.
+    pub fn clock(&self) -> Clock {
+        self.clock
+    }
+
+    /// Restores the clock, as saved with an FMU state; the held command is
+    /// cleared (restore it with [`Fish::restore_command`]).
+    pub fn restore_clock(&mut self, clock: Clock) {
+        self.clock = clock;
         self.command = None;
     }
 
@@ -231,7 +232,7 @@ impl Fish {
 
     /// Current time \[s\].
     pub fn time(&self) -> f64 {
-        self.time
+        self.clock.time()
     }
 
     /// The parameters.
@@ -255,7 +256,9 @@ impl Fish {
             )));
         }
         if y.iter().any(|v| !v.is_finite()) {
-            return Err(ModelError::NonFinite { time: self.time });
+            return Err(ModelError::NonFinite {
+                time: self.clock.time(),
+            });
         }
         let saved = std::mem::replace(&mut self.state, y.to_vec());
         let result = self.refresh_outputs(inputs);
@@ -276,12 +279,18 @@ impl Fish {
         self.state.copy_from_slice(y);
     }
 
-    /// Sets the current time and nothing else (the grid origin stays), for
-    /// an integrator outside the model that owns the time. The dynamics are
-    /// autonomous (the wave's phase is a state), so the time only labels
-    /// the outputs and the messages.
-    pub fn set_current_time(&mut self, t: f64) {
-        self.time = t;
+    /// Runs `f` on the fish at time `t` and puts the clock back exactly as
+    /// it was, for an integrator outside the model that owns the time (a
+    /// Model Exchange importer's): its derivatives and outputs are queries
+    /// that must leave the FMU state, of which the clock is part, as it
+    /// was. The dynamics are autonomous (the wave's phase is a state), so
+    /// the time only labels the outputs and the messages.
+    pub fn at_time<R>(&mut self, t: f64, f: impl FnOnce(&mut Fish) -> R) -> R {
+        let clock = self.clock;
+        self.clock.set_time(t);
+        let result = f(self);
+        self.clock = clock;
+        result
     }
 
     /// dy/dt at the current time and state for `inputs` held (the ODE
@@ -300,8 +309,15 @@ impl Fish {
         }
         // Model Exchange has no held command (its importer refuses one in
         // the FMU): the servos follow the continuous reference.
-        let mut sys = Dynamics::held(&self.body, &mut self.ws, inputs, self.time, None, None);
-        sys.derivative(self.time, &self.state, dy)
+        let mut sys = Dynamics::held(
+            &self.body,
+            &mut self.ws,
+            inputs,
+            self.clock.time(),
+            None,
+            None,
+        );
+        sys.derivative(self.clock.time(), &self.state, dy)
     }
 
     /// The outputs (with the state and dy/dt, [`Outputs::state_rate`]) at
@@ -329,7 +345,7 @@ impl Fish {
         jacobian::directional_derivative(
             &self.body,
             command,
-            self.time,
+            self.clock.time(),
             &self.state,
             inputs,
             dy,
@@ -351,8 +367,15 @@ impl Fish {
     /// its symmetry and definiteness).
     pub fn mass_matrix(&mut self, inputs: &Inputs) -> Result<DMatrix<f64>, ModelError> {
         let command = held_of(&self.body.params, &self.command);
-        let mut sys = Dynamics::held(&self.body, &mut self.ws, inputs, self.time, None, command);
-        sys.assemble(self.time, &self.state)?;
+        let mut sys = Dynamics::held(
+            &self.body,
+            &mut self.ws,
+            inputs,
+            self.clock.time(),
+            None,
+            command,
+        );
+        sys.assemble(self.clock.time(), &self.state)?;
         Ok(sys.ws.mass.clone())
     }
 
@@ -386,19 +409,27 @@ impl Fish {
                 "step size {h} s must be finite and >= 0"
             )));
         }
-        let plan =
-            step_policy::plan(&self.body.params, h).map_err(|refused| ModelError::StepTooLong {
+        // The clock's compensated sum decides where the advance ends; the
+        // span differs from h by the rounding the plain sum t + h would
+        // have added (module clock), and everything below uses the span.
+        let start = self.clock;
+        let end = start.after(h);
+        let t0 = start.time();
+        let span = end.time() - t0;
+        let plan = step_policy::plan(&self.body.params, span).map_err(|refused| {
+            ModelError::StepTooLong {
                 step: h,
                 limit: refused.limit,
-            })?;
+            }
+        })?;
         inputs.validate()?;
-        inputs.extrapolate(rates, h).validate()?;
-        let t0 = self.time;
+        let end_inputs = inputs.extrapolate(rates, span);
+        end_inputs.validate()?;
         self.backup.copy_from_slice(&self.state);
         self.command_backup.clone_from(&self.command);
         let result = match self.command_period() {
-            None => self.integrate(inputs, rates, plan, t0, t0, h),
-            Some(period) => self.integrate_held(inputs, rates, plan, period, t0, h),
+            None => self.integrate(inputs, rates, plan, t0, t0, span),
+            Some(period) => self.integrate_held(inputs, rates, plan, period, t0, span),
         };
         let result = result.and_then(|t_end| {
             if self.state.iter().any(|v| !v.is_finite()) {
@@ -406,18 +437,14 @@ impl Fish {
             }
             Ok(t_end)
         });
-        let t_end = match result {
-            Ok(t_end) => t_end,
-            Err(e) => {
-                self.undo_advance();
-                return Err(e);
-            }
-        };
-        self.time = t_end;
-        let end_inputs = inputs.extrapolate(rates, h);
+        if let Err(e) = result {
+            self.undo_advance();
+            return Err(e);
+        }
+        self.clock = end;
         if let Err(e) = self.refresh_outputs(&end_inputs) {
             self.undo_advance();
-            self.time = t0;
+            self.clock = start;
             return Err(e);
         }
         Ok(())
@@ -468,10 +495,14 @@ impl Fish {
                         ModelError::TooManySteps { time: t, attempts }
                     }
                 }),
-            Plan::FixedStep { dt } => {
-                self.rk4
-                    .advance(&mut sys, self.grid_origin, dt, t, &mut self.state, h)
-            }
+            Plan::FixedStep { dt } => self.rk4.advance(
+                &mut sys,
+                self.clock.grid_origin(),
+                dt,
+                t,
+                &mut self.state,
+                h,
+            ),
         }
     }
 
@@ -493,7 +524,7 @@ impl Fish {
         t0: f64,
         h: f64,
     ) -> Result<f64, ModelError> {
-        let origin = self.grid_origin;
+        let origin = self.clock.grid_origin();
         if self.command.is_none() {
             let k = command::last_index(origin, period, t0);
             self.sample_command(inputs, k);
@@ -556,15 +587,15 @@ impl Fish {
             &self.body,
             &mut self.ws,
             inputs,
-            self.time,
+            self.clock.time(),
             Some(&mut record),
             command,
         );
         self.refresh_dy.resize(self.state.len(), 0.0);
-        let result = sys.derivative(self.time, &self.state, &mut self.refresh_dy);
+        let result = sys.derivative(self.clock.time(), &self.state, &mut self.refresh_dy);
         match result {
             Ok(()) => {
-                record.time = self.time;
+                record.time = self.clock.time();
                 record.state = std::mem::take(&mut self.outputs.state);
                 record.state.clone_from(&self.state);
                 record.state_rate = std::mem::take(&mut self.outputs.state_rate);

@@ -5,6 +5,7 @@
 pub mod adaptive;
 mod assembly;
 mod body;
+pub mod clock;
 pub mod command;
 pub mod drag;
 mod dynamics;
