@@ -3,7 +3,7 @@ benchmark 3), measured in the same run.
 
     .venv/bin/python benches/fmpy_overhead.py [--fish PATH] [--controller PATH]
         [--step 0.01] [--steps 200] [--reps 15] [--get] [--set NAME=VALUE ...]
-        [--simulate]
+        [--simulate] [--getreal]
 
 The overhead is measured on controller.fmu, a second FMU exported by the
 same Rust FMI layer, stepped the same way (FMU2Slave.doStep at the same
@@ -28,6 +28,11 @@ loading and instantiating cancel), median of ``--reps`` pairs.
 Prints one line per FMU (median and minimum microseconds per doStep) and
 the ratio fish / controller, the figure the target "at most 2x fmpy's
 overhead" is about.
+
+With ``--getreal`` the yardstick is issue 15's instead: blocks of fish.fmu
+doSteps alternate with blocks of as many bare ``getReal`` calls of one
+variable (``x``) on the same instance, and the ratio doStep / getReal is
+printed (the target: at most 3).
 """
 
 from __future__ import annotations
@@ -89,6 +94,14 @@ class Stepper:
         self.k = 0
         self.read = [vrs[n] for n in read]
 
+    def get_block(self, calls: int) -> float:
+        """Seconds per getReal of the first variable of ``read``."""
+        s, one = self.slave, self.read[:1]
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            s.getReal(one)
+        return (time.perf_counter() - t0) / calls
+
     def block(self, steps: int) -> float:
         """Seconds per doStep over ``steps`` steps."""
         s, h, read = self.slave, self.step, self.read
@@ -114,7 +127,11 @@ def main(argv=None) -> int:
                    help="a fish.fmu parameter set before initialization (repeatable)")
     p.add_argument("--simulate", action="store_true",
                    help="time fmpy.simulate_fmu's loop instead of FMU2Slave.doStep")
+    p.add_argument("--getreal", action="store_true",
+                   help="compare a doStep with a bare getReal of one variable (issue 15)")
     a = p.parse_args(argv)
+    if a.getreal:
+        return dostep_against_getreal(a)
     controller = a.controller or a.fish.with_name("controller.fmu")
     parameters = parse_set(a.set)
     if a.simulate:
@@ -152,6 +169,29 @@ def main(argv=None) -> int:
           "  (fmpy + layer overhead)")
     print(f"ratio fish / controller: median {mf / mc:.1f}, of minima {min(tf) / min(tc):.1f}")
     print(f"fish real-time factor through fmpy: {a.step / mf:.0f}")
+    return 0
+
+
+def dostep_against_getreal(a) -> int:
+    """Issue 15's yardstick: fish.fmu's doStep against a bare getReal of
+    one variable, in alternating blocks on the same instance."""
+    fish = Stepper(a.fish, "fish", a.step, [], parse_set(a.set))
+    vrs = {v.name: v.valueReference for v in read_model_description(str(a.fish)).modelVariables}
+    fish.read = [vrs["x"]]
+    fish.block(max(1, round(2.0 / a.step)))
+    fish.read = []
+    ts, tg = [], []
+    for _ in range(a.reps):
+        ts.append(fish.block(a.steps))
+        fish.read = [vrs["x"]]
+        tg.append(fish.get_block(a.steps))
+        fish.read = []
+    ms, mg = statistics.median(ts), statistics.median(tg)
+    print(f"communication step {a.step} s, {a.reps} blocks of {a.steps} doSteps and of "
+          f"{a.steps} getReal([x])" + (f", fish with {parse_set(a.set)}" if a.set else ""))
+    print(f"fish.fmu doStep:       median {ms * 1e6:8.2f} us, min {min(ts) * 1e6:8.2f} us")
+    print(f"fish.fmu getReal([x]): median {mg * 1e6:8.2f} us, min {min(tg) * 1e6:8.2f} us")
+    print(f"ratio doStep / getReal: median {ms / mg:.1f}, of minima {min(ts) / min(tg):.1f}")
     return 0
 
 
