@@ -8,7 +8,6 @@
 mod packaged;
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use fish::slave::FishSlave;
 use fish::table::Var;
@@ -30,27 +29,11 @@ fn library() -> PathBuf {
     );
 }
 
-fn have(tool: &str) -> bool {
-    Command::new(tool)
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success())
-}
-
 #[test]
 fn a_c_importer_runs_the_fish_under_valgrind() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let exe = std::env::temp_dir().join(format!("fish-cosim-{}", std::process::id()));
-    let cc = Command::new("gcc")
-        .args([
-            "-std=c99",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-            "-Wpedantic",
-            "-g",
-            "-D_POSIX_C_SOURCE=200809L",
-        ])
+    let cc = packaged::gcc()
         .arg("-I")
         .arg(packaged::fmi2_headers())
         .arg("-I")
@@ -95,14 +78,7 @@ fn a_c_importer_runs_the_fish_under_valgrind() {
     )
     .collect();
 
-    let mut run = if have("valgrind") {
-        let mut c = Command::new("valgrind");
-        c.args(["--leak-check=full", "--error-exitcode=1", "-q"])
-            .arg(&exe);
-        c
-    } else {
-        Command::new(&exe)
-    };
+    let mut run = packaged::under_valgrind(&exe);
     let out = run.args(&args).output().expect("run cosim");
     let _ = std::fs::remove_file(&exe);
     let stdout = String::from_utf8_lossy(&out.stdout);

@@ -21,13 +21,6 @@ use std::process::Command;
 
 use packaged::text;
 
-fn have(tool: &str) -> bool {
-    Command::new(tool)
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success())
-}
-
 /// Unzips `fmu` into a fresh folder next to it.
 fn unzipped(fmu: &Path, name: &str) -> PathBuf {
     let dir = fmu
@@ -72,16 +65,7 @@ fn token(xml: &str) -> String {
 fn build_importer(dir: &Path) -> PathBuf {
     let root = packaged::repo_root();
     let exe = dir.join("cosim3");
-    let cc = Command::new("gcc")
-        .args([
-            "-std=c99",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-            "-Wpedantic",
-            "-g",
-            "-D_POSIX_C_SOURCE=200809L",
-        ])
+    let cc = packaged::gcc()
         .arg("-I")
         .arg(packaged::fmi3_headers())
         .arg(root.join("tests/c/cosim3.c"))
@@ -97,14 +81,7 @@ fn build_importer(dir: &Path) -> PathBuf {
 /// Runs cosim3 on `library` (under valgrind if it is here) and checks its
 /// summary line.
 fn run_importer(exe: &Path, args: &[String], model_exchange: bool, summary: &str) {
-    let mut run = if have("valgrind") {
-        let mut c = Command::new("valgrind");
-        c.args(["--leak-check=full", "--error-exitcode=1", "-q"])
-            .arg(exe);
-        c
-    } else {
-        Command::new(exe)
-    };
+    let mut run = packaged::under_valgrind(exe);
     if model_exchange {
         run.env("COSIM_ME", "1");
     }
@@ -246,17 +223,7 @@ fn every_shipped_fmi3_binary_exports_the_fmi3_functions_only() {
             .expect("objdump -p");
         assert!(out.status.success(), "{}", text(&out));
         let dump = String::from_utf8_lossy(&out.stdout);
-        let table = dump
-            .split("[Ordinal/Name Pointer] Table")
-            .nth(1)
-            .expect("an export name table");
-        let mut exports: Vec<String> = table
-            .lines()
-            .skip(1)
-            .take_while(|l| l.trim_start().starts_with('['))
-            .filter_map(|l| l.split_whitespace().last().map(str::to_owned))
-            .collect();
-        exports.sort();
+        let exports = packaged::dll_exports(&dump);
         let mut dll_want = want.clone();
         dll_want.push("callback_log".into());
         dll_want.sort();

@@ -68,15 +68,7 @@ fn the_hand_written_seeds_and_their_mutations_replay_clean() {
     let mut more = driver::Stats::default();
     for k in 0..RANDOM_INPUTS {
         let r = driver::random_input(k, 4);
-        let mut s = seeds[k as usize % seeds.len()].clone();
-        let at = usize::from(r[0]) * s.len() / 256;
-        match r[1] % 3 {
-            0 => s[at] = r[2],
-            1 => s.insert(at, r[2]),
-            _ => {
-                s.remove(at);
-            }
-        }
+        let s = driver::input::mutate(&seeds[k as usize % seeds.len()], &r);
         more.add(&driver::run(&s));
     }
     assert!(more.steps_ok > 0 && more.errors > 0, "{more:?}");

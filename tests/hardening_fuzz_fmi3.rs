@@ -40,15 +40,7 @@ fn mutations_and_random_inputs_replay_clean() {
     let mut total = driver_fmi3::Stats::default();
     for k in 0..RANDOM_INPUTS {
         let r = driver_fmi3::random_input(k, 4);
-        let mut s = seeds[k as usize % seeds.len()].clone();
-        let at = usize::from(r[0]) * s.len() / 256;
-        match r[1] % 3 {
-            0 => s[at] = r[2],
-            1 => s.insert(at, r[2]),
-            _ => {
-                s.remove(at);
-            }
-        }
+        let s = driver_fmi3::input::mutate(&seeds[k as usize % seeds.len()], &r);
         total.add(&driver_fmi3::run(&s));
         total.add(&driver_fmi3::run(&driver_fmi3::random_input(k, 64)));
     }

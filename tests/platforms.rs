@@ -370,17 +370,7 @@ fn every_shipped_binary_exports_the_fmi2_functions_and_needs_glibc_2_17_at_most(
                 .arg(&dll),
             "objdump -p",
         );
-        let table = dump
-            .split("[Ordinal/Name Pointer] Table")
-            .nth(1)
-            .expect("an export name table");
-        let mut exports: Vec<String> = table
-            .lines()
-            .skip(1)
-            .take_while(|l| l.trim_start().starts_with('['))
-            .filter_map(|l| l.split_whitespace().last().map(str::to_owned))
-            .collect();
-        exports.sort();
+        let exports = packaged::dll_exports(&dump);
         let mut want = fmi2_functions(model_exchange);
         want.push("callback_log".into());
         want.sort();

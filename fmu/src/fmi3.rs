@@ -18,9 +18,9 @@
 //! - the reference result, its options and its input file go to `extra/`
 //!   under the FMI 3.0 identifier.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
+use std::process::ExitCode;
 
-use cargo_metadata::MetadataCommand;
 use fmi_layer::fmi3::FMI3_FUNCTIONS;
 use fmi_layer::fmi3::model_description::model_description_fmi3_xml_of;
 use fmi_layer::model_description::check_table;
@@ -29,7 +29,7 @@ use fmi_layer::slave::Slave;
 
 use crate::archive::{Entry, write_zip};
 use crate::platforms::Platform;
-use crate::{ModelPackage, Options, binary, cdylib, docs, extra_docs, reference};
+use crate::{ModelPackage, Options, Workspace, binary, cdylib, docs, extra_docs, reference};
 
 /// The platforms (by their FMI 2.0 folder) whose FMI 3.0 library is built
 /// and tested on the platform: x86_64 Linux natively (fmpy, the Rust, C
@@ -91,6 +91,19 @@ pub fn fmi3_platforms(options: &Options, named: bool) -> Result<Vec<&'static Pla
     Ok(out)
 }
 
+/// An FMI 3.0 packaging binary's `main`, as [`crate::main`]: the
+/// arguments (the platforms tested for FMI 3.0 when none is named),
+/// the packaging, its outcome reported.
+pub fn main_fmi3<S: Slave>(package: &Fmi3Package) -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let named = !args.is_empty();
+    crate::report(
+        crate::parse_args(&args)
+            .and_then(|options| fmi3_platforms(&options, named))
+            .and_then(|platforms| package_fmi3::<S>(package, &platforms)),
+    )
+}
+
 /// Packages the FMI 3.0 archive of model `S` and returns its path.
 pub fn package_fmi3<S: Slave>(
     package: &Fmi3Package,
@@ -98,16 +111,11 @@ pub fn package_fmi3<S: Slave>(
 ) -> Result<PathBuf, String> {
     let info = S::info();
     let id = package.model_identifier;
-    let cargo = PathBuf::from(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()));
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("../Cargo.toml");
-    let metadata = MetadataCommand::new()
-        .cargo_path(&cargo)
-        .manifest_path(&manifest)
-        .no_deps()
-        .exec()
-        .map_err(|e| format!("cargo metadata: {e}"))?;
-    let root = metadata.workspace_root.clone().into_std_path_buf();
-    let target_dir = metadata.target_directory.clone().into_std_path_buf();
+    let Workspace {
+        cargo,
+        root,
+        target_dir,
+    } = Workspace::find()?;
 
     // 1. The table; the XML.
     let problems = check_table(info);

@@ -192,24 +192,45 @@ pub fn parse_args(args: &[String]) -> Result<Options, String> {
     Ok(Options { platforms })
 }
 
+/// Where everything is: the cargo that runs the packager, the workspace
+/// root and the target directory as cargo sees them (CARGO_TARGET_DIR and
+/// config included).
+pub(crate) struct Workspace {
+    pub(crate) cargo: PathBuf,
+    pub(crate) root: PathBuf,
+    pub(crate) target_dir: PathBuf,
+}
+
+impl Workspace {
+    /// Asks `cargo metadata`.
+    pub(crate) fn find() -> Result<Workspace, String> {
+        let cargo = PathBuf::from(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()));
+        let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("../Cargo.toml");
+        let metadata = MetadataCommand::new()
+            .cargo_path(&cargo)
+            .manifest_path(&manifest)
+            .no_deps()
+            .exec()
+            .map_err(|e| format!("cargo metadata: {e}"))?;
+        Ok(Workspace {
+            cargo,
+            root: metadata.workspace_root.clone().into_std_path_buf(),
+            target_dir: metadata.target_directory.clone().into_std_path_buf(),
+        })
+    }
+}
+
 /// Packages the model `S` described by `model` and returns the archive's
 /// path.
 pub fn package<S: Slave>(model: &ModelPackage, options: &Options) -> Result<PathBuf, String> {
     let info = S::info();
     let id = info.model_identifier;
 
-    // Where everything is: the workspace root and the target directory as
-    // cargo sees them (CARGO_TARGET_DIR and config included).
-    let cargo = PathBuf::from(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()));
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("../Cargo.toml");
-    let metadata = MetadataCommand::new()
-        .cargo_path(&cargo)
-        .manifest_path(&manifest)
-        .no_deps()
-        .exec()
-        .map_err(|e| format!("cargo metadata: {e}"))?;
-    let root = metadata.workspace_root.clone().into_std_path_buf();
-    let target_dir = metadata.target_directory.clone().into_std_path_buf();
+    let Workspace {
+        cargo,
+        root,
+        target_dir,
+    } = Workspace::find()?;
 
     // 1. The table and the committed XML.
     let problems = check_table(info);

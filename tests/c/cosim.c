@@ -36,22 +36,11 @@
 #include "fmi2Functions.h"
 #include "fish.h"
 
-#define MAX_OUT 32
-
-static int failures = 0;
-static int errors_logged = 0;
-static int environment_token = 42;
-
-#define CHECK(cond, ...)                                                       \
-    do {                                                                       \
-        if (!(cond)) {                                                         \
-            fprintf(stderr, "cosim: line %d: check failed: %s: ", __LINE__,    \
-                    #cond);                                                    \
-            fprintf(stderr, __VA_ARGS__);                                      \
-            fprintf(stderr, "\n");                                             \
-            failures++;                                                        \
-        }                                                                      \
-    } while (0)
+#define PROGRAM "cosim"
+#define FMI_PREFIX fmi2
+#define ID_ARG "GUID"
+#define VALUE_REFERENCE fmi2ValueReference
+#include "importer.h"
 
 static void logger(fmi2ComponentEnvironment env, fmi2String instance,
                    fmi2Status status, fmi2String category, fmi2String format,
@@ -109,39 +98,6 @@ static struct {
     fmi2GetStringStatusTYPE *GetStringStatus;
 } F;
 
-#ifdef _WIN32
-static HMODULE library;
-typedef FARPROC symbol;
-
-static symbol resolve(const char *name) {
-    symbol p = GetProcAddress(library, name);
-    CHECK(p != NULL, "symbol %s missing", name);
-    return p;
-}
-#else
-static void *library;
-typedef void *symbol;
-
-static symbol resolve(const char *name) {
-    symbol p = dlsym(library, name);
-    CHECK(p != NULL, "symbol %s missing", name);
-    return p;
-}
-#endif
-
-/* Casting the address dlsym (or GetProcAddress) returns to the function's
- * type is what POSIX (and Win32) prescribe; the union keeps -Wpedantic
- * quiet without changing that. */
-#define RESOLVE(name)                                                          \
-    do {                                                                       \
-        union {                                                                \
-            symbol object;                                                     \
-            fmi2##name##TYPE *function;                                        \
-        } u;                                                                   \
-        u.object = resolve("fmi2" #name);                                      \
-        F.name = u.function;                                                   \
-    } while (0)
-
 static void resolve_all(void) {
     RESOLVE(GetTypesPlatform);
     RESOLVE(GetVersion);
@@ -182,14 +138,6 @@ static void resolve_all(void) {
 static const fmi2CallbackFunctions callbacks = {
     logger, NULL, NULL, NULL, &environment_token};
 
-struct run {
-    int steps;
-    double h;
-    fmi2ValueReference in_vr, par_vr, out_vr[MAX_OUT];
-    double in_value, par_value;
-    size_t n_out;
-};
-
 static fmi2Component instantiate(const char *name, const char *guid) {
     /* The name is copied by the FMU: pass a buffer that is freed at once. */
     char *copy = malloc(strlen(name) + 1);
@@ -229,37 +177,13 @@ static void simulate(fmi2Component c, const struct run *r, int from, int to,
 }
 
 int main(int argc, char **argv) {
-    if (argc < 10) {
-        fprintf(stderr, "usage: cosim LIBRARY GUID STEPS H IN_VR IN_VALUE "
-                        "PAR_VR PAR_VALUE OUT_VR...\n");
-        return 2;
-    }
     struct run r;
-    r.steps = atoi(argv[3]);
-    r.h = atof(argv[4]);
-    r.in_vr = (fmi2ValueReference)strtoul(argv[5], NULL, 10);
-    r.in_value = atof(argv[6]);
-    r.par_vr = (fmi2ValueReference)strtoul(argv[7], NULL, 10);
-    r.par_value = atof(argv[8]);
-    r.n_out = 0;
-    for (int i = 9; i < argc && r.n_out < MAX_OUT; i++)
-        r.out_vr[r.n_out++] = (fmi2ValueReference)strtoul(argv[i], NULL, 10);
+    if (!parse_run(argc, argv, &r))
+        return 2;
     const char *guid = argv[2];
 
-#ifdef _WIN32
-    library = LoadLibraryA(argv[1]);
-    if (!library) {
-        fprintf(stderr, "cosim: LoadLibrary(%s): error %lu\n", argv[1],
-                (unsigned long)GetLastError());
+    if (!open_library(argv[1]))
         return 2;
-    }
-#else
-    library = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
-    if (!library) {
-        fprintf(stderr, "cosim: dlopen: %s\n", dlerror());
-        return 2;
-    }
-#endif
     resolve_all();
     if (failures)
         return 1;
@@ -386,11 +310,7 @@ int main(int argc, char **argv) {
     free(bytes);
     free(first);
     free(second);
-#ifdef _WIN32
-    FreeLibrary(library);
-#else
-    dlclose(library);
-#endif
+    close_library();
     printf("cosim: %d steps of %g s, %zu outputs, %d failures\n", r.steps, r.h,
            r.n_out, failures);
     return failures ? 1 : 0;

@@ -29,22 +29,11 @@
 
 #include "fmi3Functions.h"
 
-#define MAX_OUT 32
-
-static int failures = 0;
-static int errors_logged = 0;
-static int environment_token = 42;
-
-#define CHECK(cond, ...)                                                       \
-    do {                                                                       \
-        if (!(cond)) {                                                         \
-            fprintf(stderr, "cosim3: line %d: check failed: %s: ", __LINE__,   \
-                    #cond);                                                    \
-            fprintf(stderr, __VA_ARGS__);                                      \
-            fprintf(stderr, "\n");                                             \
-            failures++;                                                        \
-        }                                                                      \
-    } while (0)
+#define PROGRAM "cosim3"
+#define FMI_PREFIX fmi3
+#define ID_ARG "TOKEN"
+#define VALUE_REFERENCE fmi3ValueReference
+#include "importer.h"
 
 static void log_message(fmi3InstanceEnvironment env, fmi3Status status,
                         fmi3String category, fmi3String message) {
@@ -136,38 +125,6 @@ static struct {
     fmi3ActivateModelPartitionTYPE *ActivateModelPartition;
 } F;
 
-#ifdef _WIN32
-static HMODULE library;
-typedef FARPROC symbol;
-
-static symbol resolve(const char *name) {
-    symbol p = GetProcAddress(library, name);
-    CHECK(p != NULL, "symbol %s missing", name);
-    return p;
-}
-#else
-static void *library;
-typedef void *symbol;
-
-static symbol resolve(const char *name) {
-    symbol p = dlsym(library, name);
-    CHECK(p != NULL, "symbol %s missing", name);
-    return p;
-}
-#endif
-
-/* As in cosim.c: the union keeps -Wpedantic quiet about the cast POSIX
- * prescribes from dlsym's object pointer to a function pointer. */
-#define RESOLVE(name)                                                          \
-    do {                                                                       \
-        union {                                                                \
-            symbol object;                                                     \
-            fmi3##name##TYPE *function;                                        \
-        } u;                                                                   \
-        u.object = resolve("fmi3" #name);                                      \
-        F.name = u.function;                                                   \
-    } while (0)
-
 static void resolve_all(void) {
     RESOLVE(GetVersion);
     RESOLVE(SetDebugLogging);
@@ -245,14 +202,6 @@ static void resolve_all(void) {
     RESOLVE(DoStep);
     RESOLVE(ActivateModelPartition);
 }
-
-struct run {
-    int steps;
-    double h;
-    fmi3ValueReference in_vr, par_vr, out_vr[MAX_OUT];
-    double in_value, par_value;
-    size_t n_out;
-};
 
 static fmi3Instance instantiate(const char *name, const char *token) {
     /* The name is copied by the FMU: pass a buffer that is freed at once. */
@@ -352,37 +301,13 @@ static void model_exchange(const char *token) {
 }
 
 int main(int argc, char **argv) {
-    if (argc < 10) {
-        fprintf(stderr, "usage: cosim3 LIBRARY TOKEN STEPS H IN_VR IN_VALUE "
-                        "PAR_VR PAR_VALUE OUT_VR...\n");
-        return 2;
-    }
     struct run r;
-    r.steps = atoi(argv[3]);
-    r.h = atof(argv[4]);
-    r.in_vr = (fmi3ValueReference)strtoul(argv[5], NULL, 10);
-    r.in_value = atof(argv[6]);
-    r.par_vr = (fmi3ValueReference)strtoul(argv[7], NULL, 10);
-    r.par_value = atof(argv[8]);
-    r.n_out = 0;
-    for (int i = 9; i < argc && r.n_out < MAX_OUT; i++)
-        r.out_vr[r.n_out++] = (fmi3ValueReference)strtoul(argv[i], NULL, 10);
+    if (!parse_run(argc, argv, &r))
+        return 2;
     const char *token = argv[2];
 
-#ifdef _WIN32
-    library = LoadLibraryA(argv[1]);
-    if (!library) {
-        fprintf(stderr, "cosim3: LoadLibrary(%s): error %lu\n", argv[1],
-                (unsigned long)GetLastError());
+    if (!open_library(argv[1]))
         return 2;
-    }
-#else
-    library = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
-    if (!library) {
-        fprintf(stderr, "cosim3: dlopen: %s\n", dlerror());
-        return 2;
-    }
-#endif
     resolve_all();
     if (failures)
         return 1;
@@ -531,11 +456,7 @@ int main(int argc, char **argv) {
     free(bytes);
     free(first);
     free(second);
-#ifdef _WIN32
-    FreeLibrary(library);
-#else
-    dlclose(library);
-#endif
+    close_library();
     printf("cosim3: %d steps of %g s, %zu outputs, %d failures\n", r.steps,
            r.h, r.n_out, failures);
     return failures ? 1 : 0;

@@ -43,6 +43,9 @@
 
 #![allow(dead_code)]
 
+#[path = "input.rs"]
+pub mod input;
+
 use std::ffi::{CStr, CString, c_char};
 use std::ptr;
 
@@ -57,6 +60,7 @@ use fmi_layer::testing;
 use fmi_layer::testing::floats::{next_down, next_up};
 use fmi_layer::testing::state_check::{Kind, Serialized, check_call};
 use fmi_layer::variables::{Causality, VarType, Variable};
+use input::Input;
 
 /// Internal steps one fmi2DoStep of the driver may take at most.
 pub const STEP_BUDGET: f64 = 64.0;
@@ -167,35 +171,8 @@ pub fn callbacks() -> fmi2CallbackFunctions {
 
 // ---- reading the input -------------------------------------------------------
 
-/// A cursor over the fuzz input; reads past the end give `None`.
-struct Input<'a> {
-    data: &'a [u8],
-}
-
-impl<'a> Input<'a> {
-    fn u8(&mut self) -> Option<u8> {
-        let (&b, rest) = self.data.split_first()?;
-        self.data = rest;
-        Some(b)
-    }
-
-    fn bytes(&mut self, n: usize) -> Option<&'a [u8]> {
-        if self.data.len() < n {
-            return None;
-        }
-        let (head, rest) = self.data.split_at(n);
-        self.data = rest;
-        Some(head)
-    }
-
-    fn u16(&mut self) -> Option<u16> {
-        Some(u16::from_le_bytes(self.bytes(2)?.try_into().ok()?))
-    }
-
-    fn u32(&mut self) -> Option<u32> {
-        Some(u32::from_le_bytes(self.bytes(4)?.try_into().ok()?))
-    }
-
+/// This driver's readers of the input ([`input::Input`] has the bytes).
+impl Input<'_> {
     fn f64_bits(&mut self) -> Option<f64> {
         Some(f64::from_le_bytes(self.bytes(8)?.try_into().ok()?))
     }

@@ -32,6 +32,9 @@
 
 #![allow(dead_code)]
 
+#[path = "input.rs"]
+pub mod input;
+
 use std::ffi::{CStr, c_void};
 use std::ptr;
 
@@ -45,6 +48,7 @@ use fmi_layer::guid::guid_of;
 use fmi_layer::testing::floats::{next_down, next_up};
 use fmi_layer::testing::state_check::{Kind, Serialized, check_call};
 use fmi_layer::variables::{Causality, VarType};
+use input::Input;
 
 type S = FishSlave;
 
@@ -99,35 +103,8 @@ unsafe extern "C" fn log_message(
     assert!(!m.contains("fmi2"), "an FMI 3.0 message names FMI 2.0: {m}");
 }
 
-/// A cursor over the fuzz input; reads past the end give `None`.
-struct Input<'a> {
-    data: &'a [u8],
-}
-
-impl<'a> Input<'a> {
-    fn u8(&mut self) -> Option<u8> {
-        let (&b, rest) = self.data.split_first()?;
-        self.data = rest;
-        Some(b)
-    }
-
-    fn bytes(&mut self, n: usize) -> Option<&'a [u8]> {
-        if self.data.len() < n {
-            return None;
-        }
-        let (head, rest) = self.data.split_at(n);
-        self.data = rest;
-        Some(head)
-    }
-
-    fn u16(&mut self) -> Option<u16> {
-        Some(u16::from_le_bytes(self.bytes(2)?.try_into().ok()?))
-    }
-
-    fn u32(&mut self) -> Option<u32> {
-        Some(u32::from_le_bytes(self.bytes(4)?.try_into().ok()?))
-    }
-
+/// This driver's readers of the input ([`input::Input`] has the bytes).
+impl Input<'_> {
     /// Any number: a special value, raw bits, or any magnitude.
     fn real(&mut self) -> Option<f64> {
         const SPECIAL: [f64; 12] = [

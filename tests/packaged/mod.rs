@@ -3,7 +3,8 @@
 //! with the same cargo and target directory as the test, so what is tested
 //! is always the current tree, never a stale archive; the tools those
 //! tests run (from the repository's `.venv`, else PATH); and fmi-sys's FMI
-//! 2.0 headers for the C importer (tests/ffi_c.rs too).
+//! 2.0 headers for the C importer (tests/ffi_c.rs too), and how the C
+//! importers are compiled and run.
 //!
 //! Each test binary uses only some of these helpers.
 #![allow(dead_code)]
@@ -46,6 +47,59 @@ pub fn tool(name: &str) -> Result<PathBuf, String> {
         "`{name}` is neither in {} nor on PATH: {SETUP}",
         venv.join("bin").display()
     ))
+}
+
+/// Whether `tool --version` runs.
+pub fn have(tool: &str) -> bool {
+    Command::new(tool)
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+/// gcc as the C importers are compiled (tests/ffi_c.rs, tests/ffi_c_fmi3.rs):
+/// C99, every warning an error, debug information.
+pub fn gcc() -> Command {
+    let mut cc = Command::new("gcc");
+    cc.args([
+        "-std=c99",
+        "-Wall",
+        "-Wextra",
+        "-Werror",
+        "-Wpedantic",
+        "-g",
+        "-D_POSIX_C_SOURCE=200809L",
+    ]);
+    cc
+}
+
+/// `exe` under valgrind (leak check, any error fails) when valgrind is
+/// installed, else `exe` itself.
+pub fn under_valgrind(exe: &Path) -> Command {
+    if have("valgrind") {
+        let mut c = Command::new("valgrind");
+        c.args(["--leak-check=full", "--error-exitcode=1", "-q"])
+            .arg(exe);
+        c
+    } else {
+        Command::new(exe)
+    }
+}
+
+/// The names of a DLL's export table, sorted, from `objdump -p`'s output.
+pub fn dll_exports(dump: &str) -> Vec<String> {
+    let table = dump
+        .split("[Ordinal/Name Pointer] Table")
+        .nth(1)
+        .expect("an export name table");
+    let mut exports: Vec<String> = table
+        .lines()
+        .skip(1)
+        .take_while(|l| l.trim_start().starts_with('['))
+        .filter_map(|l| l.split_whitespace().last().map(str::to_owned))
+        .collect();
+    exports.sort();
+    exports
 }
 
 /// A command's standard output and error, for messages.

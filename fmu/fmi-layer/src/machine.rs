@@ -181,47 +181,74 @@ pub enum Call {
     GetNominalsOfContinuousStates,
 }
 
-impl Call {
-    /// The C name of the function, for messages.
-    pub const fn name(self) -> &'static str {
-        TABLE[self as usize].1
-    }
+/// The methods of a call enum `$call` over the `TABLE` of its module (one
+/// row a call, in the order of the discriminants: the C name, the
+/// interface it serves, its column of `$state`s), the constants its rows
+/// are written with (`Y`, `N`, `BOTH`, `CS`, `ME`), and the check, when the
+/// crate compiles, that row i is the call with discriminant i. The FMI 2.0
+/// ([`Call`]) and FMI 3.0 ([`Call3`](crate::fmi3::machine::Call3)) tables
+/// share it.
+macro_rules! call_table {
+    ($call:ident, $state:ident) => {
+        impl $call {
+            /// The C name of the function, for messages.
+            pub const fn name(self) -> &'static str {
+                TABLE[self as usize].1
+            }
 
-    /// Which instances the function serves.
-    pub const fn serves(self) -> Serves {
-        TABLE[self as usize].2
-    }
+            /// Which instances the function serves.
+            pub const fn serves(self) -> $crate::machine::Serves {
+                TABLE[self as usize].2
+            }
 
-    /// Whether the function serves instances of `interface`.
-    pub const fn serves_interface(self, interface: Interface) -> bool {
-        match self.serves() {
-            Serves::Both => true,
-            Serves::Only(i) => i as u8 == interface as u8,
+            /// Whether the function serves instances of `interface`.
+            pub const fn serves_interface(self, interface: $crate::machine::Interface) -> bool {
+                match self.serves() {
+                    $crate::machine::Serves::Both => true,
+                    $crate::machine::Serves::Only(i) => i as u8 == interface as u8,
+                }
+            }
+
+            /// Whether this call is legal in `state` (the table's column; see
+            #[doc = concat!("[`", stringify!($call), "::legal`]")]
+            /// for an instance of a given interface).
+            pub const fn allowed_in(self, state: $state) -> bool {
+                TABLE[self as usize].3[state.index()]
+            }
+
+            /// Whether this call is legal on an instance of `interface` in `state`.
+            pub const fn legal(self, interface: $crate::machine::Interface, state: $state) -> bool {
+                self.serves_interface(interface) && self.allowed_in(state)
+            }
+
+            /// Every call, in the row order of [`TABLE`].
+            pub fn all() -> impl Iterator<Item = $call> {
+                TABLE.iter().map(|row| row.0)
+            }
         }
-    }
 
-    /// Whether this call is legal in `state` (the table's column; see
-    /// [`Call::legal`] for an instance of a given interface).
-    pub const fn allowed_in(self, state: State) -> bool {
-        TABLE[self as usize].3[state.index()]
-    }
+        const Y: bool = true;
+        const N: bool = false;
+        const BOTH: $crate::machine::Serves = $crate::machine::Serves::Both;
+        const CS: $crate::machine::Serves =
+            $crate::machine::Serves::Only($crate::machine::Interface::CoSimulation);
+        const ME: $crate::machine::Serves =
+            $crate::machine::Serves::Only($crate::machine::Interface::ModelExchange);
 
-    /// Whether this call is legal on an instance of `interface` in `state`.
-    pub const fn legal(self, interface: Interface, state: State) -> bool {
-        self.serves_interface(interface) && self.allowed_in(state)
-    }
-
-    /// Every call, in the row order of [`TABLE`].
-    pub fn all() -> impl Iterator<Item = Call> {
-        TABLE.iter().map(|row| row.0)
-    }
+        // Row i of the table is the call with discriminant i, so that
+        // `name` and `allowed_in` can index it; checked when the crate compiles.
+        const _: () = {
+            let mut i = 0;
+            while i < TABLE.len() {
+                assert!(TABLE[i].0 as usize == i, "TABLE rows out of order");
+                i += 1;
+            }
+        };
+    };
 }
+pub(crate) use call_table;
 
-const Y: bool = true;
-const N: bool = false;
-const BOTH: Serves = Serves::Both;
-const CS: Serves = Serves::Only(Interface::CoSimulation);
-const ME: Serves = Serves::Only(Interface::ModelExchange);
+call_table!(Call, State);
 
 /// The call table: for every function, the interface it serves and whether
 /// it is legal in each state.
@@ -278,16 +305,6 @@ pub const TABLE: [(Call, &str, Serves, [bool; 10]); 41] = [
     (Call::GetContinuousStates,      "fmi2GetContinuousStates",      ME,   [N,   Y,   N,   N,   N,   Y,   Y,   N,    Y,    Y]),
     (Call::GetNominalsOfContinuousStates, "fmi2GetNominalsOfContinuousStates", ME, [Y, N, N, N, N, Y, Y, N, Y, Y]),
 ];
-
-// Row i of the table is the call with discriminant i, so that `Call::name`
-// and `Call::allowed_in` can index it; checked when the crate compiles.
-const _: () = {
-    let mut i = 0;
-    while i < TABLE.len() {
-        assert!(TABLE[i].0 as usize == i, "TABLE rows out of order");
-        i += 1;
-    }
-};
 
 #[cfg(test)]
 mod tests {

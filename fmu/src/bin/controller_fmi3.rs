@@ -8,7 +8,7 @@ use std::process::ExitCode;
 
 use controller::slave::ControllerSlave;
 use fmu::ModelPackage;
-use fmu::fmi3::{Fmi3Package, fmi3_platforms, package_fmi3};
+use fmu::fmi3::Fmi3Package;
 
 /// controller_fmi3.fmu: controller.fmu's package and reference rows, its
 /// own documentation.
@@ -29,11 +29,5 @@ pub const CONTROLLER_FMI3: Fmi3Package = Fmi3Package {
 };
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let named = !args.is_empty();
-    fmu::report(
-        fmu::parse_args(&args)
-            .and_then(|options| fmi3_platforms(&options, named))
-            .and_then(|platforms| package_fmi3::<ControllerSlave>(&CONTROLLER_FMI3, &platforms)),
-    )
+    fmu::fmi3::main_fmi3::<ControllerSlave>(&CONTROLLER_FMI3)
 }

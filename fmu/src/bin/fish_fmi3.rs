@@ -10,7 +10,7 @@ use std::process::ExitCode;
 
 use fish::slave::FishSlave;
 use fmu::ModelPackage;
-use fmu::fmi3::{Fmi3Package, fmi3_platforms, package_fmi3};
+use fmu::fmi3::Fmi3Package;
 
 /// fish_fmi3.fmu: fish.fmu's package (`fish-fmu`, library `libfish`, two
 /// tail links, the reference result every 4th step), its own documentation.
@@ -31,13 +31,7 @@ pub const FISH_FMI3: Fmi3Package = Fmi3Package {
 };
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let named = !args.is_empty();
-    fmu::report(
-        fmu::parse_args(&args)
-            .and_then(|options| fmi3_platforms(&options, named))
-            .and_then(|platforms| package_fmi3::<FishSlave>(&FISH_FMI3, &platforms)),
-    )
+    fmu::fmi3::main_fmi3::<FishSlave>(&FISH_FMI3)
 }
 
 #[cfg(test)]

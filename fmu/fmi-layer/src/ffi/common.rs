@@ -42,18 +42,15 @@ pub unsafe fn instantiate<S: Slave>(
             environment: f.componentEnvironment,
         })
     });
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    let make = || {
         // SAFETY: the strings are NULL or valid during the call (contract).
         let (name, guid, resources) = unsafe {
             (
-                string(instance_name),
-                string(fmu_guid),
-                string(fmu_resource_location),
+                lossy(instance_name),
+                lossy(fmu_guid),
+                lossy(fmu_resource_location),
             )
         };
-        let name = name.map(CStr::to_string_lossy);
-        let guid = guid.map(CStr::to_string_lossy);
-        let resources = resources.map(CStr::to_string_lossy);
         let args = InstantiateArgs {
             instance_name: name.as_deref(),
             fmu_type,
@@ -63,32 +60,16 @@ pub unsafe fn instantiate<S: Slave>(
             logging_on: flag(logging_on),
         };
         let sink = sink.map(|s| Box::new(s) as Box<dyn LogSink>);
-        Instance::<S>::instantiate(args, sink).map(|instance| {
-            Box::into_raw(Box::new(Handle {
-                tag: INSTANCE_TAG,
-                instance,
-            }))
-            .cast()
-        })
-    }));
-    match result {
-        Ok(Some(c)) => c,
-        Ok(None) => ptr::null_mut(),
-        Err(payload) => {
-            let message = format!(
-                "fmi2Instantiate: panic: {}",
-                panic_message(payload.as_ref())
-            );
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                if let Some(sink) = sink {
-                    let logger =
-                        Logger::new("", S::info().log_categories, Some(Box::new(sink)), true);
-                    logger.log(Status::Fatal, Status::Fatal.category(), &message);
-                }
-            }));
-            ptr::null_mut()
+        Instance::<S>::instantiate(args, sink).map(|instance| new_tagged(INSTANCE_TAG, instance))
+    };
+    let report = |panic: &str| {
+        if let Some(sink) = sink {
+            let message = format!("fmi2Instantiate: panic: {panic}");
+            let logger = Logger::new("", S::info().log_categories, Some(Box::new(sink)), true);
+            logger.log(Status::Fatal, Status::Fatal.category(), &message);
         }
-    }
+    };
+    instantiate_guarded(make, report)
 }
 
 /// fmi2FreeInstance: releases the instance (a NULL or foreign pointer is
@@ -104,12 +85,9 @@ pub unsafe fn free_instance<S: Slave>(c: fmi2Component) {
         };
         i.trace(|| "fmi2FreeInstance()".to_string());
         if i.free_instance() == Status::Ok {
-            // SAFETY: `c` was made by Box::into_raw in `instantiate` and the
-            // importer frees it once; the tag is cleared so that a second
-            // fmi2FreeInstance on a not-yet-reused block is more likely refused.
-            let mut handle = unsafe { Box::from_raw(c.cast::<Handle<S>>()) };
-            handle.tag = 0;
-            drop(handle);
+            // SAFETY: `c` was made by `instantiate` (its tag checked above)
+            // and the importer frees it once.
+            unsafe { free_tagged::<Instance<S>>(c) };
         }
     }));
 }

@@ -2,40 +2,8 @@
 
 use super::*;
 
-/// Stores `snapshot` in `*slot`: a new allocation when `*slot` is NULL, else
-/// in place of the FMU state `*slot` points to (FMI 2.0 section 2.1.8).
-///
-/// # Safety
-/// `slot` is valid for reads and writes; `*slot` is NULL or an FMU state of `S`.
-unsafe fn store<S: Slave>(
-    i: &mut Instance<S>,
-    call: Call,
-    slot: *mut fmi2FMUstate,
-    snapshot: Snapshot<S>,
-) -> Status {
-    // SAFETY: per this function's contract.
-    let existing = unsafe { *slot };
-    if existing.is_null() {
-        // SAFETY: per this function's contract.
-        unsafe { *slot = new_state(snapshot) };
-        return Status::Ok;
-    }
-    // SAFETY: per this function's contract.
-    match unsafe { fmu_state::<S>(existing) } {
-        Some(b) => {
-            b.snapshot = snapshot;
-            Status::Ok
-        }
-        None => i.argument_error(
-            call,
-            "*FMUstate is neither NULL nor an FMU state of this FMU",
-        ),
-    }
-}
-
-fn slot_ok(slot: *mut fmi2FMUstate) -> bool {
-    !slot.is_null() && slot.is_aligned()
-}
+/// What storing an FMU state in a slot that holds something else logs.
+const FOREIGN_SLOT: &str = "*FMUstate is neither NULL nor an FMU state of this FMU";
 
 /// fmi2GetFMUstate.
 ///
@@ -51,7 +19,11 @@ pub unsafe fn get_fmu_state<S: Slave>(c: fmi2Component, state: *mut fmi2FMUstate
         }
         match i.get_fmu_state() {
             // SAFETY: `state` checked above; its target per the contract.
-            Ok(snapshot) => unsafe { store(i, CALL, state, snapshot) },
+            Ok(snapshot) => unsafe {
+                store_tagged(state, STATE_TAG, snapshot, || {
+                    i.argument_error(CALL, FOREIGN_SLOT)
+                })
+            },
             Err(status) => status,
         }
     };
@@ -70,7 +42,7 @@ pub unsafe fn set_fmu_state<S: Slave>(c: fmi2Component, state: fmi2FMUstate) -> 
         i.trace(|| format!("fmi2SetFMUstate(FMUstate={state:?})"));
         // SAFETY: per this function's contract.
         match unsafe { fmu_state::<S>(state) } {
-            Some(b) => i.set_fmu_state(&b.snapshot),
+            Some(b) => i.set_fmu_state(b),
             None => i.argument_error(CALL, "FMUstate is NULL or not an FMU state of this FMU"),
         }
     };
@@ -100,11 +72,9 @@ pub unsafe fn free_fmu_state<S: Slave>(c: fmi2Component, state: *mut fmi2FMUstat
         }
         let status = i.free_fmu_state();
         if status == Status::Ok {
-            // SAFETY: made by Box::into_raw in `new_state`, tag checked,
-            // freed once: the slot is cleared.
-            let mut b = unsafe { Box::from_raw(existing.cast::<StateBox<S>>()) };
-            b.tag = 0;
-            drop(b);
+            // SAFETY: made by `store`, tag checked, freed once: the slot is
+            // cleared.
+            unsafe { free_tagged::<Snapshot<S>>(existing) };
             // SAFETY: `state` checked above.
             unsafe { *state = ptr::null_mut() };
         }
@@ -130,7 +100,7 @@ pub unsafe fn serialized_fmu_state_size<S: Slave>(
         // SAFETY: per this function's contract.
         let (b, out) = unsafe { (fmu_state::<S>(state), output(size, 1)) };
         match (b, out) {
-            (Some(b), Some(out)) => match i.serialized_fmu_state_size(&b.snapshot) {
+            (Some(b), Some(out)) => match i.serialized_fmu_state_size(b) {
                 Ok(n) => {
                     out[0] = n;
                     Status::Ok
@@ -162,7 +132,7 @@ pub unsafe fn serialize_fmu_state<S: Slave>(
         // SAFETY: per this function's contract; fmi2Byte is a C char, u8-sized.
         let (b, out) = unsafe { (fmu_state::<S>(state), output(serialized.cast::<u8>(), size)) };
         match (b, out) {
-            (Some(b), Some(out)) => i.serialize_fmu_state(&b.snapshot, out),
+            (Some(b), Some(out)) => i.serialize_fmu_state(b, out),
             (None, _) => i.argument_error(CALL, "FMUstate is NULL or not an FMU state of this FMU"),
             (_, None) => i.argument_error(CALL, "serializedState is NULL"),
         }
@@ -194,7 +164,11 @@ pub unsafe fn deserialize_fmu_state<S: Slave>(
         }
         match i.deserialize_fmu_state(bytes) {
             // SAFETY: `state` checked above; its target per the contract.
-            Ok(snapshot) => unsafe { store(i, CALL, state, snapshot) },
+            Ok(snapshot) => unsafe {
+                store_tagged(state, STATE_TAG, snapshot, || {
+                    i.argument_error(CALL, FOREIGN_SLOT)
+                })
+            },
             Err(status) => status,
         }
     };

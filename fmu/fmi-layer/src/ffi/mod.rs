@@ -32,8 +32,9 @@
 //! The functions are split by interface: `common.rs`, `get_set.rs`,
 //! `fmu_states.rs`, `co_simulation.rs` and `model_exchange.rs`, all
 //! re-exported here; this file
-//! holds what they share (the handles, the pointer checks, the panic
-//! boundary).
+//! holds what they share (the pointer checks, the tags, the boundary);
+//! `tagged.rs` the tagged allocations and the panic boundary that the
+//! FMI 3.0 side ([`crate::fmi3::ffi`]) uses as well.
 
 use std::any::Any;
 use std::ffi::{CStr, c_char};
@@ -44,8 +45,8 @@ use std::ptr;
 use fmi_sys::fmi2::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component,
     fmi2ComponentEnvironment, fmi2FMUstate, fmi2False, fmi2Integer, fmi2Real, fmi2Status,
-    fmi2Status_fmi2Error, fmi2Status_fmi2Fatal, fmi2StatusKind, fmi2String, fmi2True, fmi2Type,
-    fmi2TypesPlatform, fmi2ValueReference, fmi2Version,
+    fmi2StatusKind, fmi2String, fmi2True, fmi2Type, fmi2TypesPlatform, fmi2ValueReference,
+    fmi2Version,
 };
 
 use super::instance::{Instance, InstantiateArgs};
@@ -58,20 +59,6 @@ use super::snapshot::Snapshot;
 const INSTANCE_TAG: u64 = u64::from_le_bytes(*b"fmi2inst");
 /// The tag at the start of every FMU-state allocation.
 const STATE_TAG: u64 = u64::from_le_bytes(*b"fmi2stat");
-
-/// What an `fmi2Component` points to.
-#[repr(C)]
-struct Handle<S: Slave> {
-    tag: u64,
-    instance: Instance<S>,
-}
-
-/// What an `fmi2FMUstate` points to.
-#[repr(C)]
-struct StateBox<S: Slave> {
-    tag: u64,
-    snapshot: Snapshot<S>,
-}
 
 /// The importer's logger and its componentEnvironment.
 #[derive(Clone, Copy)]
@@ -122,20 +109,8 @@ pub(crate) fn panic_message(payload: &(dyn Any + Send)) -> String {
 /// `c` is NULL or a pointer returned by [`instantiate::<S>`] and not yet
 /// given to [`free_instance::<S>`], with no other reference to it alive.
 unsafe fn instance<'a, S: Slave>(c: fmi2Component) -> Option<&'a mut Instance<S>> {
-    let handle = c.cast::<Handle<S>>();
-    if handle.is_null() || !handle.is_aligned() {
-        return None;
-    }
-    // SAFETY: per the contract `c` points to a Handle<S>; the tag is read
-    // first so that a pointer to another kind of object is refused before a
-    // reference to the whole Handle is made.
-    let tag = unsafe { ptr::read(handle.cast::<u64>()) };
-    if tag != INSTANCE_TAG {
-        return None;
-    }
-    // SAFETY: as above; the importer makes no other call on this instance
-    // while this one runs (FMI 2.0 section 2.1.5), so the reference is unique.
-    Some(unsafe { &mut (*handle).instance })
+    // SAFETY: per this function's contract.
+    unsafe { tagged(c, INSTANCE_TAG) }
 }
 
 /// The FMU state behind `s`, if it carries the FMU-state tag.
@@ -143,26 +118,9 @@ unsafe fn instance<'a, S: Slave>(c: fmi2Component) -> Option<&'a mut Instance<S>
 /// # Safety
 /// `s` is NULL or a pointer made by this module for model `S` and not yet
 /// freed, with no other reference to it alive.
-unsafe fn fmu_state<'a, S: Slave>(s: fmi2FMUstate) -> Option<&'a mut StateBox<S>> {
-    let b = s.cast::<StateBox<S>>();
-    if b.is_null() || !b.is_aligned() {
-        return None;
-    }
-    // SAFETY: per the contract; the tag is read before the reference is made.
-    let tag = unsafe { ptr::read(b.cast::<u64>()) };
-    if tag != STATE_TAG {
-        return None;
-    }
-    // SAFETY: per the contract.
-    Some(unsafe { &mut *b })
-}
-
-fn new_state<S: Slave>(snapshot: Snapshot<S>) -> fmi2FMUstate {
-    Box::into_raw(Box::new(StateBox {
-        tag: STATE_TAG,
-        snapshot,
-    }))
-    .cast()
+unsafe fn fmu_state<'a, S: Slave>(s: fmi2FMUstate) -> Option<&'a mut Snapshot<S>> {
+    // SAFETY: per this function's contract.
+    unsafe { tagged(s, STATE_TAG) }
 }
 
 /// Whether `n` elements of `T` can be addressed.
@@ -217,14 +175,23 @@ pub(crate) unsafe fn string<'a>(p: *const c_char) -> Option<&'a CStr> {
     }
 }
 
+/// A C string as text (invalid UTF-8 replaced), `None` when NULL.
+///
+/// # Safety
+/// As for [`string`].
+pub(crate) unsafe fn lossy<'a>(p: *const c_char) -> Option<std::borrow::Cow<'a, str>> {
+    // SAFETY: per this function's contract.
+    unsafe { string(p) }.map(CStr::to_string_lossy)
+}
+
 /// Formats a slice for a call trace (NULL when absent).
 pub(crate) fn list<T: Debug>(xs: Option<&[T]>) -> String {
     xs.map_or("NULL".to_string(), |xs| format!("{xs:?}"))
 }
 
 /// The panic boundary and instance lookup shared by every call that takes
-/// an instance: runs `f` on it and returns its status; a NULL or foreign
-/// instance is fmi2Error (there is no logger to tell), a panic fmi2Fatal.
+/// an instance ([`with_tagged`]): a NULL or foreign instance is fmi2Error,
+/// a panic fmi2Fatal.
 ///
 /// # Safety
 /// `c` as for [`instance`]; `f` upholds the contracts of the pointers it uses.
@@ -233,26 +200,9 @@ unsafe fn with_instance<S: Slave>(
     call: Call,
     f: impl FnOnce(&mut Instance<S>) -> Status,
 ) -> fmi2Status {
+    let fatal = |i: &mut Instance<S>, message: &str| i.fatal(call, message);
     // SAFETY: per this function's contract.
-    let result = catch_unwind(AssertUnwindSafe(|| unsafe { instance::<S>(c) }.map(f)));
-    match result {
-        Ok(Some(status)) => status.to_fmi2(),
-        Ok(None) => fmi2Status_fmi2Error,
-        Err(payload) => {
-            let message = format!(
-                "panic: {}; the instance is unusable now (state Fatal) and can only be freed",
-                panic_message(payload.as_ref())
-            );
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                // SAFETY: the same pointer, checked before the panic; the
-                // reference made inside the boundary is gone.
-                if let Some(i) = unsafe { instance::<S>(c) } {
-                    i.fatal(call, &message);
-                }
-            }));
-            fmi2Status_fmi2Fatal
-        }
-    }
+    unsafe { with_tagged(c, INSTANCE_TAG, f, fatal) }.to_fmi2()
 }
 
 fn flag(b: fmi2Boolean) -> bool {
@@ -291,6 +241,11 @@ mod common;
 mod fmu_states;
 mod get_set;
 mod model_exchange;
+mod tagged;
+
+pub(crate) use tagged::{
+    free_tagged, instantiate_guarded, new_tagged, slot_ok, store_tagged, tagged, with_tagged,
+};
 
 pub use co_simulation::*;
 pub use common::*;

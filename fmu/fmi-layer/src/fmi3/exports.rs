@@ -127,1703 +127,328 @@ macro_rules! export_fmi3 {
             unsafe { $crate::fmi3::ffi::get_version() }
         }
 
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetDebugLogging(
-            instance: fmi3Instance,
-            loggingOn: fmi3Boolean,
-            nCategories: usize,
-            categories: *const fmi3String,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetDebugLogging's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_debug_logging::<$model>(
-                    instance,
-                    loggingOn,
-                    nCategories,
-                    categories,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-            instanceName: fmi3String,
-            instantiationToken: fmi3String,
-            resourcePath: fmi3String,
-            visible: fmi3Boolean,
-            loggingOn: fmi3Boolean,
-            instanceEnvironment: fmi3InstanceEnvironment,
-            logMessage: fmi3LogMessageCallback,
-        ) -> fmi3Instance {
-            // SAFETY: the importer upholds fmi3InstantiateModelExchange's contract.
-            unsafe {
-                $crate::fmi3::ffi::instantiate_model_exchange::<$model>(
-                    instanceName,
-                    instantiationToken,
-                    resourcePath,
-                    visible,
-                    loggingOn,
-                    instanceEnvironment,
-                    logMessage,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
-            instanceName: fmi3String,
-            instantiationToken: fmi3String,
-            resourcePath: fmi3String,
-            visible: fmi3Boolean,
-            loggingOn: fmi3Boolean,
-            eventModeUsed: fmi3Boolean,
-            earlyReturnAllowed: fmi3Boolean,
-            _requiredIntermediateVariables: *const fmi3ValueReference,
-            _nRequiredIntermediateVariables: usize,
-            instanceEnvironment: fmi3InstanceEnvironment,
-            logMessage: fmi3LogMessageCallback,
-            _intermediateUpdate: fmi3IntermediateUpdateCallback,
-        ) -> fmi3Instance {
-            // SAFETY: the importer upholds fmi3InstantiateCoSimulation's contract.
-            unsafe {
-                $crate::fmi3::ffi::instantiate_co_simulation::<$model>(
-                    instanceName,
-                    instantiationToken,
-                    resourcePath,
-                    visible,
-                    loggingOn,
-                    eventModeUsed,
-                    earlyReturnAllowed,
-                    instanceEnvironment,
-                    logMessage,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
-            _instanceName: fmi3String,
-            _instantiationToken: fmi3String,
-            _resourcePath: fmi3String,
-            _visible: fmi3Boolean,
-            _loggingOn: fmi3Boolean,
-            instanceEnvironment: fmi3InstanceEnvironment,
-            logMessage: fmi3LogMessageCallback,
-            _clockUpdate: fmi3ClockUpdateCallback,
-            _lockPreemption: fmi3LockPreemptionCallback,
-            _unlockPreemption: fmi3UnlockPreemptionCallback,
-        ) -> fmi3Instance {
-            // SAFETY: the importer upholds fmi3InstantiateScheduledExecution's contract.
-            unsafe {
-                $crate::fmi3::ffi::instantiate_scheduled_execution::<$model>(
-                    instanceEnvironment,
-                    logMessage,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-            // SAFETY: the importer upholds fmi3FreeInstance's contract.
-            unsafe { $crate::fmi3::ffi::free_instance::<$model>(instance) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3EnterInitializationMode(
-            instance: fmi3Instance,
-            toleranceDefined: fmi3Boolean,
-            tolerance: fmi3Float64,
-            startTime: fmi3Float64,
-            stopTimeDefined: fmi3Boolean,
-            stopTime: fmi3Float64,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3EnterInitializationMode's contract.
-            unsafe {
-                $crate::fmi3::ffi::enter_initialization_mode::<$model>(
-                    instance,
-                    toleranceDefined,
-                    tolerance,
-                    startTime,
-                    stopTimeDefined,
-                    stopTime,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3ExitInitializationMode's contract.
-            unsafe { $crate::fmi3::ffi::exit_initialization_mode::<$model>(instance) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3EnterEventMode's contract.
-            unsafe { $crate::fmi3::ffi::enter_event_mode::<$model>(instance) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3Terminate's contract.
-            unsafe { $crate::fmi3::ffi::terminate::<$model>(instance) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3Reset's contract.
-            unsafe { $crate::fmi3::ffi::reset::<$model>(instance) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetFloat32(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *mut fmi3Float32,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetFloat32's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_float32::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetFloat64(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *mut fmi3Float64,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetFloat64's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_float64::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetInt8(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *mut fmi3Int8,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetInt8's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_int8::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetUInt8(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *mut fmi3UInt8,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetUInt8's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_uint8::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetInt16(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *mut fmi3Int16,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetInt16's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_int16::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetUInt16(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *mut fmi3UInt16,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetUInt16's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_uint16::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetInt32(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *mut fmi3Int32,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetInt32's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_int32::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetUInt32(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *mut fmi3UInt32,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetUInt32's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_uint32::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetInt64(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *mut fmi3Int64,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetInt64's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_int64::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetUInt64(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *mut fmi3UInt64,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetUInt64's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_uint64::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetBoolean(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *mut fmi3Boolean,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetBoolean's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_boolean::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetString(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *mut fmi3String,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetString's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_string::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetBinary(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            _valueSizes: *mut usize,
-            values: *mut fmi3Binary,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetBinary's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_binary::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetClock(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            _values: *mut fmi3Clock,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetClock's contract.
-            unsafe {
-                $crate::fmi3::ffi::clock_call::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::GetClock,
-                    valueReferences,
-                    nValueReferences,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetFloat32(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *const fmi3Float32,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetFloat32's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_float32::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetFloat64(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *const fmi3Float64,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetFloat64's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_float64::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetInt8(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *const fmi3Int8,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetInt8's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_int8::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetUInt8(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *const fmi3UInt8,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetUInt8's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_uint8::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetInt16(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *const fmi3Int16,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetInt16's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_int16::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetUInt16(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *const fmi3UInt16,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetUInt16's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_uint16::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetInt32(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *const fmi3Int32,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetInt32's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_int32::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetUInt32(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *const fmi3UInt32,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetUInt32's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_uint32::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetInt64(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *const fmi3Int64,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetInt64's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_int64::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetUInt64(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *const fmi3UInt64,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetUInt64's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_uint64::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetBoolean(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *const fmi3Boolean,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetBoolean's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_boolean::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetString(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *const fmi3String,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetString's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_string::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetBinary(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            _valueSizes: *const usize,
-            values: *const fmi3Binary,
-            nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetBinary's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_binary::<$model>(
-                    instance,
-                    valueReferences,
-                    nValueReferences,
-                    values,
-                    nValues,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetClock(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            _values: *const fmi3Clock,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetClock's contract.
-            unsafe {
-                $crate::fmi3::ffi::clock_call::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::SetClock,
-                    valueReferences,
-                    nValueReferences,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
-            instance: fmi3Instance,
-            valueReference: fmi3ValueReference,
-            _nDependencies: *mut usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetNumberOfVariableDependencies's contract.
-            unsafe {
-                $crate::fmi3::ffi::variable_dependencies::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::GetNumberOfVariableDependencies,
-                    valueReference,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetVariableDependencies(
-            instance: fmi3Instance,
-            dependent: fmi3ValueReference,
-            _elementIndicesOfDependent: *mut usize,
-            _independents: *mut fmi3ValueReference,
-            _elementIndicesOfIndependents: *mut usize,
-            _dependencyKinds: *mut fmi3DependencyKind,
-            _nDependencies: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetVariableDependencies's contract.
-            unsafe {
-                $crate::fmi3::ffi::variable_dependencies::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::GetVariableDependencies,
-                    dependent,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetFMUState(
-            instance: fmi3Instance,
-            FMUState: *mut fmi3FMUState,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetFMUState's contract.
-            unsafe { $crate::fmi3::ffi::get_fmu_state::<$model>(instance, FMUState) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetFMUState(
-            instance: fmi3Instance,
-            FMUState: fmi3FMUState,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetFMUState's contract.
-            unsafe { $crate::fmi3::ffi::set_fmu_state::<$model>(instance, FMUState) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3FreeFMUState(
-            instance: fmi3Instance,
-            FMUState: *mut fmi3FMUState,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3FreeFMUState's contract.
-            unsafe { $crate::fmi3::ffi::free_fmu_state::<$model>(instance, FMUState) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
-            instance: fmi3Instance,
-            FMUState: fmi3FMUState,
-            size: *mut usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SerializedFMUStateSize's contract.
-            unsafe {
-                $crate::fmi3::ffi::serialized_fmu_state_size::<$model>(instance, FMUState, size)
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SerializeFMUState(
-            instance: fmi3Instance,
-            FMUState: fmi3FMUState,
-            serializedState: *mut fmi3Byte,
-            size: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SerializeFMUState's contract.
-            unsafe {
-                $crate::fmi3::ffi::serialize_fmu_state::<$model>(
-                    instance,
-                    FMUState,
-                    serializedState,
-                    size,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3DeserializeFMUState(
-            instance: fmi3Instance,
-            serializedState: *const fmi3Byte,
-            size: usize,
-            FMUState: *mut fmi3FMUState,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3DeserializeFMUState's contract.
-            unsafe {
-                $crate::fmi3::ffi::deserialize_fmu_state::<$model>(
-                    instance,
-                    serializedState,
-                    size,
-                    FMUState,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-            instance: fmi3Instance,
-            unknowns: *const fmi3ValueReference,
-            nUnknowns: usize,
-            knowns: *const fmi3ValueReference,
-            nKnowns: usize,
-            seed: *const fmi3Float64,
-            nSeed: usize,
-            sensitivity: *mut fmi3Float64,
-            nSensitivity: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetDirectionalDerivative's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_directional_derivative::<$model>(
-                    instance,
-                    unknowns,
-                    nUnknowns,
-                    knowns,
-                    nKnowns,
-                    seed,
-                    nSeed,
-                    sensitivity,
-                    nSensitivity,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-            instance: fmi3Instance,
-            _unknowns: *const fmi3ValueReference,
-            _nUnknowns: usize,
-            _knowns: *const fmi3ValueReference,
-            _nKnowns: usize,
-            _seed: *const fmi3Float64,
-            _nSeed: usize,
-            _sensitivity: *mut fmi3Float64,
-            _nSensitivity: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetAdjointDerivative's contract.
-            unsafe {
-                $crate::fmi3::ffi::derivative_call::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::GetAdjointDerivative,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3EnterConfigurationMode's contract.
-            unsafe { $crate::fmi3::ffi::enter_configuration_mode::<$model>(instance) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3ExitConfigurationMode's contract.
-            unsafe { $crate::fmi3::ffi::exit_configuration_mode::<$model>(instance) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetIntervalDecimal(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            _intervals: *mut fmi3Float64,
-            _qualifiers: *mut fmi3IntervalQualifier,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetIntervalDecimal's contract.
-            unsafe {
-                $crate::fmi3::ffi::clock_call::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::GetIntervalDecimal,
-                    valueReferences,
-                    nValueReferences,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetIntervalFraction(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            _counters: *mut fmi3UInt64,
-            _resolutions: *mut fmi3UInt64,
-            _qualifiers: *mut fmi3IntervalQualifier,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetIntervalFraction's contract.
-            unsafe {
-                $crate::fmi3::ffi::clock_call::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::GetIntervalFraction,
-                    valueReferences,
-                    nValueReferences,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetShiftDecimal(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            _shifts: *mut fmi3Float64,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetShiftDecimal's contract.
-            unsafe {
-                $crate::fmi3::ffi::clock_call::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::GetShiftDecimal,
-                    valueReferences,
-                    nValueReferences,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetShiftFraction(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            _counters: *mut fmi3UInt64,
-            _resolutions: *mut fmi3UInt64,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetShiftFraction's contract.
-            unsafe {
-                $crate::fmi3::ffi::clock_call::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::GetShiftFraction,
-                    valueReferences,
-                    nValueReferences,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetIntervalDecimal(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            _intervals: *const fmi3Float64,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetIntervalDecimal's contract.
-            unsafe {
-                $crate::fmi3::ffi::clock_call::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::SetIntervalDecimal,
-                    valueReferences,
-                    nValueReferences,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetIntervalFraction(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            _counters: *const fmi3UInt64,
-            _resolutions: *const fmi3UInt64,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetIntervalFraction's contract.
-            unsafe {
-                $crate::fmi3::ffi::clock_call::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::SetIntervalFraction,
-                    valueReferences,
-                    nValueReferences,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetShiftDecimal(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            _shifts: *const fmi3Float64,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetShiftDecimal's contract.
-            unsafe {
-                $crate::fmi3::ffi::clock_call::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::SetShiftDecimal,
-                    valueReferences,
-                    nValueReferences,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetShiftFraction(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            _counters: *const fmi3UInt64,
-            _resolutions: *const fmi3UInt64,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetShiftFraction's contract.
-            unsafe {
-                $crate::fmi3::ffi::clock_call::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::SetShiftFraction,
-                    valueReferences,
-                    nValueReferences,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3EvaluateDiscreteStates's contract.
-            unsafe { $crate::fmi3::ffi::evaluate_discrete_states::<$model>(instance) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
-            instance: fmi3Instance,
-            discreteStatesNeedUpdate: *mut fmi3Boolean,
-            terminateSimulation: *mut fmi3Boolean,
-            nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
-            valuesOfContinuousStatesChanged: *mut fmi3Boolean,
-            nextEventTimeDefined: *mut fmi3Boolean,
-            nextEventTime: *mut fmi3Float64,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3UpdateDiscreteStates's contract.
-            unsafe {
-                $crate::fmi3::ffi::update_discrete_states::<$model>(
-                    instance,
-                    discreteStatesNeedUpdate,
-                    terminateSimulation,
-                    nominalsOfContinuousStatesChanged,
-                    valuesOfContinuousStatesChanged,
-                    nextEventTimeDefined,
-                    nextEventTime,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3EnterContinuousTimeMode's contract.
-            unsafe { $crate::fmi3::ffi::enter_continuous_time_mode::<$model>(instance) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
-            instance: fmi3Instance,
-            noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
-            enterEventMode: *mut fmi3Boolean,
-            terminateSimulation: *mut fmi3Boolean,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3CompletedIntegratorStep's contract.
-            unsafe {
-                $crate::fmi3::ffi::completed_integrator_step::<$model>(
-                    instance,
-                    noSetFMUStatePriorToCurrentPoint,
-                    enterEventMode,
-                    terminateSimulation,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetTime(
-            instance: fmi3Instance,
-            time: fmi3Float64,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetTime's contract.
-            unsafe { $crate::fmi3::ffi::set_time::<$model>(instance, time) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3SetContinuousStates(
-            instance: fmi3Instance,
-            continuousStates: *const fmi3Float64,
-            nContinuousStates: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3SetContinuousStates's contract.
-            unsafe {
-                $crate::fmi3::ffi::set_continuous_states::<$model>(
-                    instance,
-                    continuousStates,
-                    nContinuousStates,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
-            instance: fmi3Instance,
-            derivatives: *mut fmi3Float64,
-            nContinuousStates: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetContinuousStateDerivatives's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_continuous_state_derivatives::<$model>(
-                    instance,
-                    derivatives,
-                    nContinuousStates,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetEventIndicators(
-            instance: fmi3Instance,
-            eventIndicators: *mut fmi3Float64,
-            nEventIndicators: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetEventIndicators's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_event_indicators::<$model>(
-                    instance,
-                    eventIndicators,
-                    nEventIndicators,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetContinuousStates(
-            instance: fmi3Instance,
-            continuousStates: *mut fmi3Float64,
-            nContinuousStates: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetContinuousStates's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_continuous_states::<$model>(
-                    instance,
-                    continuousStates,
-                    nContinuousStates,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
-            instance: fmi3Instance,
-            nominals: *mut fmi3Float64,
-            nContinuousStates: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetNominalsOfContinuousStates's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_nominals_of_continuous_states::<$model>(
-                    instance,
-                    nominals,
-                    nContinuousStates,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
-            instance: fmi3Instance,
-            nEventIndicators: *mut usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetNumberOfEventIndicators's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_number_of::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::GetNumberOfEventIndicators,
-                    nEventIndicators,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
-            instance: fmi3Instance,
-            nContinuousStates: *mut usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetNumberOfContinuousStates's contract.
-            unsafe {
-                $crate::fmi3::ffi::get_number_of::<$model>(
-                    instance,
-                    $crate::fmi3::machine::Call3::GetNumberOfContinuousStates,
-                    nContinuousStates,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3EnterStepMode's contract.
-            unsafe { $crate::fmi3::ffi::enter_step_mode::<$model>(instance) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3GetOutputDerivatives(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            _orders: *const fmi3Int32,
-            _values: *mut fmi3Float64,
-            _nValues: usize,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3GetOutputDerivatives's contract.
-            unsafe { $crate::fmi3::ffi::get_output_derivatives::<$model>(instance) }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3DoStep(
-            instance: fmi3Instance,
-            currentCommunicationPoint: fmi3Float64,
-            communicationStepSize: fmi3Float64,
-            noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
-            eventHandlingNeeded: *mut fmi3Boolean,
-            terminateSimulation: *mut fmi3Boolean,
-            earlyReturn: *mut fmi3Boolean,
-            lastSuccessfulTime: *mut fmi3Float64,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3DoStep's contract.
-            unsafe {
-                $crate::fmi3::ffi::do_step::<$model>(
-                    instance,
-                    currentCommunicationPoint,
-                    communicationStepSize,
-                    noSetFMUStatePriorToCurrentPoint,
-                    eventHandlingNeeded,
-                    terminateSimulation,
-                    earlyReturn,
-                    lastSuccessfulTime,
-                )
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        #[allow(
-            non_snake_case,
-            unused_unsafe,
-            clippy::missing_safety_doc,
-            clippy::too_many_arguments
-        )]
-        pub unsafe extern "C" fn fmi3ActivateModelPartition(
-            instance: fmi3Instance,
-            _clockReference: fmi3ValueReference,
-            _activationTime: fmi3Float64,
-        ) -> fmi3Status {
-            // SAFETY: the importer upholds fmi3ActivateModelPartition's contract.
-            unsafe { $crate::fmi3::ffi::activate_model_partition::<$model>(instance) }
+        $crate::__export_fmi3_functions! {
+            $model;
+            fn fmi3SetDebugLogging(
+                instance: fmi3Instance,
+                loggingOn: fmi3Boolean,
+                nCategories: usize,
+                categories: *const fmi3String,
+            ) -> fmi3Status => set_debug_logging(instance, loggingOn, nCategories, categories);
+            fn fmi3InstantiateModelExchange(
+                instanceName: fmi3String,
+                instantiationToken: fmi3String,
+                resourcePath: fmi3String,
+                visible: fmi3Boolean,
+                loggingOn: fmi3Boolean,
+                instanceEnvironment: fmi3InstanceEnvironment,
+                logMessage: fmi3LogMessageCallback,
+            ) -> fmi3Instance => instantiate_model_exchange(
+                instanceName, instantiationToken, resourcePath, visible, loggingOn,
+                instanceEnvironment, logMessage,
+            );
+            fn fmi3InstantiateCoSimulation(
+                instanceName: fmi3String,
+                instantiationToken: fmi3String,
+                resourcePath: fmi3String,
+                visible: fmi3Boolean,
+                loggingOn: fmi3Boolean,
+                eventModeUsed: fmi3Boolean,
+                earlyReturnAllowed: fmi3Boolean,
+                _requiredIntermediateVariables: *const fmi3ValueReference,
+                _nRequiredIntermediateVariables: usize,
+                instanceEnvironment: fmi3InstanceEnvironment,
+                logMessage: fmi3LogMessageCallback,
+                _intermediateUpdate: fmi3IntermediateUpdateCallback,
+            ) -> fmi3Instance => instantiate_co_simulation(
+                instanceName, instantiationToken, resourcePath, visible, loggingOn, eventModeUsed,
+                earlyReturnAllowed, instanceEnvironment, logMessage,
+            );
+            fn fmi3InstantiateScheduledExecution(
+                _instanceName: fmi3String,
+                _instantiationToken: fmi3String,
+                _resourcePath: fmi3String,
+                _visible: fmi3Boolean,
+                _loggingOn: fmi3Boolean,
+                instanceEnvironment: fmi3InstanceEnvironment,
+                logMessage: fmi3LogMessageCallback,
+                _clockUpdate: fmi3ClockUpdateCallback,
+                _lockPreemption: fmi3LockPreemptionCallback,
+                _unlockPreemption: fmi3UnlockPreemptionCallback,
+            ) -> fmi3Instance => instantiate_scheduled_execution(instanceEnvironment, logMessage);
+            fn fmi3FreeInstance(instance: fmi3Instance) => free_instance(instance);
+            fn fmi3EnterInitializationMode(
+                instance: fmi3Instance,
+                toleranceDefined: fmi3Boolean,
+                tolerance: fmi3Float64,
+                startTime: fmi3Float64,
+                stopTimeDefined: fmi3Boolean,
+                stopTime: fmi3Float64,
+            ) -> fmi3Status => enter_initialization_mode(
+                instance, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime,
+            );
+            fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status
+                => exit_initialization_mode(instance);
+            fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status
+                => enter_event_mode(instance);
+            fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status => terminate(instance);
+            fn fmi3Reset(instance: fmi3Instance) -> fmi3Status => reset(instance);
+        }
+
+        // The gets and sets of the values, one type each.
+        $crate::__export_fmi3_functions! {
+            $model;
+            values fmi3GetFloat32(*mut fmi3Float32) => get_float32;
+            values fmi3GetFloat64(*mut fmi3Float64) => get_float64;
+            values fmi3GetInt8(*mut fmi3Int8) => get_int8;
+            values fmi3GetUInt8(*mut fmi3UInt8) => get_uint8;
+            values fmi3GetInt16(*mut fmi3Int16) => get_int16;
+            values fmi3GetUInt16(*mut fmi3UInt16) => get_uint16;
+            values fmi3GetInt32(*mut fmi3Int32) => get_int32;
+            values fmi3GetUInt32(*mut fmi3UInt32) => get_uint32;
+            values fmi3GetInt64(*mut fmi3Int64) => get_int64;
+            values fmi3GetUInt64(*mut fmi3UInt64) => get_uint64;
+            values fmi3GetBoolean(*mut fmi3Boolean) => get_boolean;
+            values fmi3GetString(*mut fmi3String) => get_string;
+            fn fmi3GetBinary(
+                instance: fmi3Instance,
+                valueReferences: *const fmi3ValueReference,
+                nValueReferences: usize,
+                _valueSizes: *mut usize,
+                values: *mut fmi3Binary,
+                nValues: usize,
+            ) -> fmi3Status => get_binary(
+                instance, valueReferences, nValueReferences, values, nValues,
+            );
+            clock fmi3GetClock(_values: *mut fmi3Clock) => GetClock;
+            values fmi3SetFloat32(*const fmi3Float32) => set_float32;
+            values fmi3SetFloat64(*const fmi3Float64) => set_float64;
+            values fmi3SetInt8(*const fmi3Int8) => set_int8;
+            values fmi3SetUInt8(*const fmi3UInt8) => set_uint8;
+            values fmi3SetInt16(*const fmi3Int16) => set_int16;
+            values fmi3SetUInt16(*const fmi3UInt16) => set_uint16;
+            values fmi3SetInt32(*const fmi3Int32) => set_int32;
+            values fmi3SetUInt32(*const fmi3UInt32) => set_uint32;
+            values fmi3SetInt64(*const fmi3Int64) => set_int64;
+            values fmi3SetUInt64(*const fmi3UInt64) => set_uint64;
+            values fmi3SetBoolean(*const fmi3Boolean) => set_boolean;
+            values fmi3SetString(*const fmi3String) => set_string;
+            fn fmi3SetBinary(
+                instance: fmi3Instance,
+                valueReferences: *const fmi3ValueReference,
+                nValueReferences: usize,
+                _valueSizes: *const usize,
+                values: *const fmi3Binary,
+                nValues: usize,
+            ) -> fmi3Status => set_binary(
+                instance, valueReferences, nValueReferences, values, nValues,
+            );
+            clock fmi3SetClock(_values: *const fmi3Clock) => SetClock;
+        }
+
+        // Dependencies, FMU states, derivatives, configuration and clocks.
+        $crate::__export_fmi3_functions! {
+            $model;
+            fn fmi3GetNumberOfVariableDependencies(
+                instance: fmi3Instance,
+                valueReference: fmi3ValueReference,
+                _nDependencies: *mut usize,
+            ) -> fmi3Status => variable_dependencies(
+                instance, $crate::fmi3::machine::Call3::GetNumberOfVariableDependencies,
+                valueReference,
+            );
+            fn fmi3GetVariableDependencies(
+                instance: fmi3Instance,
+                dependent: fmi3ValueReference,
+                _elementIndicesOfDependent: *mut usize,
+                _independents: *mut fmi3ValueReference,
+                _elementIndicesOfIndependents: *mut usize,
+                _dependencyKinds: *mut fmi3DependencyKind,
+                _nDependencies: usize,
+            ) -> fmi3Status => variable_dependencies(
+                instance, $crate::fmi3::machine::Call3::GetVariableDependencies, dependent,
+            );
+            fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status
+                => get_fmu_state(instance, FMUState);
+            fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status
+                => set_fmu_state(instance, FMUState);
+            fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status
+                => free_fmu_state(instance, FMUState);
+            fn fmi3SerializedFMUStateSize(
+                instance: fmi3Instance,
+                FMUState: fmi3FMUState,
+                size: *mut usize,
+            ) -> fmi3Status => serialized_fmu_state_size(instance, FMUState, size);
+            fn fmi3SerializeFMUState(
+                instance: fmi3Instance,
+                FMUState: fmi3FMUState,
+                serializedState: *mut fmi3Byte,
+                size: usize,
+            ) -> fmi3Status => serialize_fmu_state(instance, FMUState, serializedState, size);
+            fn fmi3DeserializeFMUState(
+                instance: fmi3Instance,
+                serializedState: *const fmi3Byte,
+                size: usize,
+                FMUState: *mut fmi3FMUState,
+            ) -> fmi3Status => deserialize_fmu_state(instance, serializedState, size, FMUState);
+            fn fmi3GetDirectionalDerivative(
+                instance: fmi3Instance,
+                unknowns: *const fmi3ValueReference,
+                nUnknowns: usize,
+                knowns: *const fmi3ValueReference,
+                nKnowns: usize,
+                seed: *const fmi3Float64,
+                nSeed: usize,
+                sensitivity: *mut fmi3Float64,
+                nSensitivity: usize,
+            ) -> fmi3Status => get_directional_derivative(
+                instance, unknowns, nUnknowns, knowns, nKnowns, seed, nSeed, sensitivity,
+                nSensitivity,
+            );
+            fn fmi3GetAdjointDerivative(
+                instance: fmi3Instance,
+                _unknowns: *const fmi3ValueReference,
+                _nUnknowns: usize,
+                _knowns: *const fmi3ValueReference,
+                _nKnowns: usize,
+                _seed: *const fmi3Float64,
+                _nSeed: usize,
+                _sensitivity: *mut fmi3Float64,
+                _nSensitivity: usize,
+            ) -> fmi3Status => derivative_call(
+                instance, $crate::fmi3::machine::Call3::GetAdjointDerivative,
+            );
+            fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status
+                => enter_configuration_mode(instance);
+            fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status
+                => exit_configuration_mode(instance);
+            clock fmi3GetIntervalDecimal(
+                _intervals: *mut fmi3Float64,
+                _qualifiers: *mut fmi3IntervalQualifier,
+            ) => GetIntervalDecimal;
+            clock fmi3GetIntervalFraction(
+                _counters: *mut fmi3UInt64,
+                _resolutions: *mut fmi3UInt64,
+                _qualifiers: *mut fmi3IntervalQualifier,
+            ) => GetIntervalFraction;
+            clock fmi3GetShiftDecimal(_shifts: *mut fmi3Float64) => GetShiftDecimal;
+            clock fmi3GetShiftFraction(
+                _counters: *mut fmi3UInt64,
+                _resolutions: *mut fmi3UInt64,
+            ) => GetShiftFraction;
+            clock fmi3SetIntervalDecimal(_intervals: *const fmi3Float64) => SetIntervalDecimal;
+            clock fmi3SetIntervalFraction(
+                _counters: *const fmi3UInt64,
+                _resolutions: *const fmi3UInt64,
+            ) => SetIntervalFraction;
+            clock fmi3SetShiftDecimal(_shifts: *const fmi3Float64) => SetShiftDecimal;
+            clock fmi3SetShiftFraction(
+                _counters: *const fmi3UInt64,
+                _resolutions: *const fmi3UInt64,
+            ) => SetShiftFraction;
+        }
+
+        // Model Exchange, Co-Simulation and Scheduled Execution.
+        $crate::__export_fmi3_functions! {
+            $model;
+            fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status
+                => evaluate_discrete_states(instance);
+            fn fmi3UpdateDiscreteStates(
+                instance: fmi3Instance,
+                discreteStatesNeedUpdate: *mut fmi3Boolean,
+                terminateSimulation: *mut fmi3Boolean,
+                nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+                valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+                nextEventTimeDefined: *mut fmi3Boolean,
+                nextEventTime: *mut fmi3Float64,
+            ) -> fmi3Status => update_discrete_states(
+                instance, discreteStatesNeedUpdate, terminateSimulation,
+                nominalsOfContinuousStatesChanged, valuesOfContinuousStatesChanged,
+                nextEventTimeDefined, nextEventTime,
+            );
+            fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status
+                => enter_continuous_time_mode(instance);
+            fn fmi3CompletedIntegratorStep(
+                instance: fmi3Instance,
+                noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+                enterEventMode: *mut fmi3Boolean,
+                terminateSimulation: *mut fmi3Boolean,
+            ) -> fmi3Status => completed_integrator_step(
+                instance, noSetFMUStatePriorToCurrentPoint, enterEventMode, terminateSimulation,
+            );
+            fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status
+                => set_time(instance, time);
+            fn fmi3SetContinuousStates(
+                instance: fmi3Instance,
+                continuousStates: *const fmi3Float64,
+                nContinuousStates: usize,
+            ) -> fmi3Status => set_continuous_states(instance, continuousStates, nContinuousStates);
+            fn fmi3GetContinuousStateDerivatives(
+                instance: fmi3Instance,
+                derivatives: *mut fmi3Float64,
+                nContinuousStates: usize,
+            ) -> fmi3Status => get_continuous_state_derivatives(
+                instance, derivatives, nContinuousStates,
+            );
+            fn fmi3GetEventIndicators(
+                instance: fmi3Instance,
+                eventIndicators: *mut fmi3Float64,
+                nEventIndicators: usize,
+            ) -> fmi3Status => get_event_indicators(instance, eventIndicators, nEventIndicators);
+            fn fmi3GetContinuousStates(
+                instance: fmi3Instance,
+                continuousStates: *mut fmi3Float64,
+                nContinuousStates: usize,
+            ) -> fmi3Status => get_continuous_states(instance, continuousStates, nContinuousStates);
+            fn fmi3GetNominalsOfContinuousStates(
+                instance: fmi3Instance,
+                nominals: *mut fmi3Float64,
+                nContinuousStates: usize,
+            ) -> fmi3Status => get_nominals_of_continuous_states(
+                instance, nominals, nContinuousStates,
+            );
+            fn fmi3GetNumberOfEventIndicators(
+                instance: fmi3Instance,
+                nEventIndicators: *mut usize,
+            ) -> fmi3Status => get_number_of(
+                instance, $crate::fmi3::machine::Call3::GetNumberOfEventIndicators,
+                nEventIndicators,
+            );
+            fn fmi3GetNumberOfContinuousStates(
+                instance: fmi3Instance,
+                nContinuousStates: *mut usize,
+            ) -> fmi3Status => get_number_of(
+                instance, $crate::fmi3::machine::Call3::GetNumberOfContinuousStates,
+                nContinuousStates,
+            );
+            fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status => enter_step_mode(instance);
+            fn fmi3GetOutputDerivatives(
+                instance: fmi3Instance,
+                valueReferences: *const fmi3ValueReference,
+                nValueReferences: usize,
+                _orders: *const fmi3Int32,
+                _values: *mut fmi3Float64,
+                _nValues: usize,
+            ) -> fmi3Status => get_output_derivatives(instance);
+            fn fmi3DoStep(
+                instance: fmi3Instance,
+                currentCommunicationPoint: fmi3Float64,
+                communicationStepSize: fmi3Float64,
+                noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+                eventHandlingNeeded: *mut fmi3Boolean,
+                terminateSimulation: *mut fmi3Boolean,
+                earlyReturn: *mut fmi3Boolean,
+                lastSuccessfulTime: *mut fmi3Float64,
+            ) -> fmi3Status => do_step(
+                instance, currentCommunicationPoint, communicationStepSize,
+                noSetFMUStatePriorToCurrentPoint, eventHandlingNeeded, terminateSimulation,
+                earlyReturn, lastSuccessfulTime,
+            );
+            fn fmi3ActivateModelPartition(
+                instance: fmi3Instance,
+                _clockReference: fmi3ValueReference,
+                _activationTime: fmi3Float64,
+            ) -> fmi3Status => activate_model_partition(instance);
         }
 
         // The standard's typedefs: a signature that differs does not compile.
@@ -1903,5 +528,69 @@ macro_rules! export_fmi3 {
         const _: fmi3GetOutputDerivativesTYPE = Some(fmi3GetOutputDerivatives);
         const _: fmi3DoStepTYPE = Some(fmi3DoStep);
         const _: fmi3ActivateModelPartitionTYPE = Some(fmi3ActivateModelPartition);
+    };
+}
+
+/// The functions of [`export_fmi3!`](crate::export_fmi3), each
+/// `#[no_mangle]`, `extern "C"` and a one-line call into
+/// [`crate::fmi3::ffi`] for the model: `fn name(parameters) -> status =>
+/// function(arguments);` calls `function::<model>(arguments)`, and
+/// `values name(type) => function;` is a get or set of one value type (the
+/// instance, the value references, the values of `type` and their count,
+/// passed on in that order), `clock name(parameters) => Call3;` a clock
+/// function (the instance and the value references, then `parameters`,
+/// which are not read; [`clock_call`](crate::fmi3::ffi::clock_call)).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __export_fmi3_functions {
+    ($model:ty;) => {};
+    ($model:ty; clock $name:ident($($arg:ident: $t:ty),* $(,)?) => $call:ident; $($rest:tt)*) => {
+        $crate::__export_fmi3_functions! {
+            $model;
+            fn $name(
+                instance: fmi3Instance,
+                valueReferences: *const fmi3ValueReference,
+                nValueReferences: usize,
+                $($arg: $t),*
+            ) -> fmi3Status => clock_call(
+                instance,
+                $crate::fmi3::machine::Call3::$call,
+                valueReferences,
+                nValueReferences,
+            );
+            $($rest)*
+        }
+    };
+    ($model:ty; values $name:ident($t:ty) => $f:ident; $($rest:tt)*) => {
+        $crate::__export_fmi3_functions! {
+            $model;
+            fn $name(
+                instance: fmi3Instance,
+                valueReferences: *const fmi3ValueReference,
+                nValueReferences: usize,
+                values: $t,
+                nValues: usize,
+            ) -> fmi3Status => $f(instance, valueReferences, nValueReferences, values, nValues);
+            $($rest)*
+        }
+    };
+    (
+        $model:ty;
+        fn $name:ident($($arg:ident: $t:ty),* $(,)?) $(-> $ret:ty)? => $f:ident($($a:expr),* $(,)?);
+        $($rest:tt)*
+    ) => {
+        #[unsafe(no_mangle)]
+        #[allow(
+            non_snake_case,
+            unused_unsafe,
+            clippy::missing_safety_doc,
+            clippy::too_many_arguments
+        )]
+        pub unsafe extern "C" fn $name($($arg: $t),*) $(-> $ret)? {
+            // SAFETY: the importer upholds the function's contract (FMI 3.0).
+            unsafe { $crate::fmi3::ffi::$f::<$model>($($a),*) }
+        }
+
+        $crate::__export_fmi3_functions! { $model; $($rest)* }
     };
 }

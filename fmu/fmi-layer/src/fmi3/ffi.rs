@@ -25,7 +25,10 @@ use fmi_sys::fmi3::{
 
 use super::instance::{Instance3, Instantiate3Args};
 use super::machine::Call3;
-use crate::ffi::{input, list, output, panic_message, string};
+use crate::ffi::{
+    free_tagged, input, instantiate_guarded, list, lossy, new_tagged, output, slot_ok,
+    store_tagged, string, tagged, with_tagged,
+};
 use crate::logging::{LogSink, Status};
 use crate::machine::Interface;
 use crate::slave::Slave;
@@ -45,20 +48,6 @@ pub const fn to_fmi3(s: Status) -> fmi3Status {
         Status::Error => fmi3Status_fmi3Error,
         Status::Fatal => fmi3Status_fmi3Fatal,
     }
-}
-
-/// What an `fmi3Instance` points to.
-#[repr(C)]
-struct Handle<S: Slave> {
-    tag: u64,
-    instance: Instance3<S>,
-}
-
-/// What an `fmi3FMUState` points to.
-#[repr(C)]
-struct StateBox<S: Slave> {
-    tag: u64,
-    snapshot: Snapshot<S>,
 }
 
 /// The importer's logMessage callback and its instanceEnvironment.
@@ -91,86 +80,32 @@ impl LogSink for CLogger {
     }
 }
 
-/// The instance behind `c`, if `c` is a live FMI 3.0 instance of `S`.
-///
-/// # Safety
-/// `c` is NULL or a pointer returned by an instantiate function of this
-/// module for `S`, not yet freed, with no other reference to it alive.
-unsafe fn instance<'a, S: Slave>(c: fmi3Instance) -> Option<&'a mut Instance3<S>> {
-    let handle = c.cast::<Handle<S>>();
-    if handle.is_null() || !handle.is_aligned() {
-        return None;
-    }
-    // SAFETY: per the contract `c` points to a Handle<S>; the tag is read
-    // first so a pointer to another kind of object is refused before a
-    // reference to the whole Handle is made.
-    let tag = unsafe { ptr::read(handle.cast::<u64>()) };
-    if tag != INSTANCE_TAG {
-        return None;
-    }
-    // SAFETY: as above; the importer makes no other call on this instance
-    // while this one runs, so the reference is unique.
-    Some(unsafe { &mut (*handle).instance })
-}
-
 /// The FMU state behind `s`, if it carries the FMI 3.0 FMU-state tag.
 ///
 /// # Safety
 /// `s` is NULL or a pointer made by this module for `S` and not yet freed,
 /// with no other reference to it alive.
-unsafe fn fmu_state<'a, S: Slave>(s: fmi3FMUState) -> Option<&'a mut StateBox<S>> {
-    let b = s.cast::<StateBox<S>>();
-    if b.is_null() || !b.is_aligned() {
-        return None;
-    }
-    // SAFETY: per the contract; the tag is read before the reference is made.
-    let tag = unsafe { ptr::read(b.cast::<u64>()) };
-    if tag != STATE_TAG {
-        return None;
-    }
-    // SAFETY: per the contract.
-    Some(unsafe { &mut *b })
-}
-
-fn new_state<S: Slave>(snapshot: Snapshot<S>) -> fmi3FMUState {
-    Box::into_raw(Box::new(StateBox {
-        tag: STATE_TAG,
-        snapshot,
-    }))
-    .cast()
+unsafe fn fmu_state<'a, S: Slave>(s: fmi3FMUState) -> Option<&'a mut Snapshot<S>> {
+    // SAFETY: per this function's contract.
+    unsafe { tagged(s, STATE_TAG) }
 }
 
 /// The panic boundary and instance lookup of every call that takes an
-/// instance: a NULL or foreign instance is fmi3Error (there is no logger
-/// to tell), a panic fmi3Fatal.
+/// instance ([`with_tagged`]): a NULL or foreign instance is fmi3Error
+/// (there is no logger to tell), a panic fmi3Fatal.
 ///
 /// # Safety
-/// `c` as for [`instance`]; `f` upholds the contracts of the pointers it uses.
+/// `c` is NULL or a pointer returned by an instantiate function of this
+/// module for `S`, not yet freed, with no other reference to it alive; `f`
+/// upholds the contracts of the pointers it uses.
 unsafe fn with_instance<S: Slave>(
     c: fmi3Instance,
     call: Call3,
     f: impl FnOnce(&mut Instance3<S>) -> Status,
 ) -> fmi3Status {
+    let fatal = |i: &mut Instance3<S>, message: &str| i.fatal(call, message);
     // SAFETY: per this function's contract.
-    let result = catch_unwind(AssertUnwindSafe(|| unsafe { instance::<S>(c) }.map(f)));
-    match result {
-        Ok(Some(status)) => to_fmi3(status),
-        Ok(None) => fmi3Status_fmi3Error,
-        Err(payload) => {
-            let message = format!(
-                "panic: {}; the instance is unusable now (state Fatal) and can only be freed",
-                panic_message(payload.as_ref())
-            );
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                // SAFETY: the same pointer, checked before the panic; the
-                // reference made inside the boundary is gone.
-                if let Some(i) = unsafe { instance::<S>(c) } {
-                    i.fatal(call, &message);
-                }
-            }));
-            fmi3Status_fmi3Fatal
-        }
-    }
+    to_fmi3(unsafe { with_tagged(c, INSTANCE_TAG, f, fatal) })
 }
 
 /// Writes `value` to `p` if `p` is not NULL and aligned; whether it did.
@@ -213,18 +148,15 @@ unsafe fn instantiate<S: Slave>(
         log_message,
         environment,
     });
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    let make = || {
         // SAFETY: the strings are NULL or valid during the call (contract).
         let (name, token, resources) = unsafe {
             (
-                string(instance_name),
-                string(instantiation_token),
-                string(resource_path),
+                lossy(instance_name),
+                lossy(instantiation_token),
+                lossy(resource_path),
             )
         };
-        let name = name.map(CStr::to_string_lossy);
-        let token = token.map(CStr::to_string_lossy);
-        let resources = resources.map(CStr::to_string_lossy);
         let args = Instantiate3Args {
             interface,
             instance_name: name.as_deref(),
@@ -236,28 +168,15 @@ unsafe fn instantiate<S: Slave>(
             early_return_allowed,
         };
         let sink = sink.map(|s| Box::new(s) as Box<dyn LogSink>);
-        Instance3::<S>::instantiate(args, sink).map(|instance| {
-            Box::into_raw(Box::new(Handle {
-                tag: INSTANCE_TAG,
-                instance,
-            }))
-            .cast()
-        })
-    }));
-    match result {
-        Ok(Some(c)) => c,
-        Ok(None) => ptr::null_mut(),
-        Err(payload) => {
-            let message = format!("instantiation: panic: {}", panic_message(payload.as_ref()));
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                if let Some(sink) = sink {
-                    let text = crate::logging::c_string(&message);
-                    sink.log(c"", Status::Fatal, c"logStatusFatal", &text);
-                }
-            }));
-            ptr::null_mut()
+        Instance3::<S>::instantiate(args, sink).map(|instance| new_tagged(INSTANCE_TAG, instance))
+    };
+    let report = |panic: &str| {
+        if let Some(sink) = sink {
+            let text = crate::logging::c_string(&format!("instantiation: panic: {panic}"));
+            sink.log(c"", Status::Fatal, c"logStatusFatal", &text);
         }
-    }
+    };
+    instantiate_guarded(make, report)
 }
 
 /// fmi3InstantiateCoSimulation for model `S`. The intermediate-update
@@ -366,9 +285,9 @@ pub unsafe fn free_instance<S: Slave>(c: fmi3Instance) {
     };
     if status == fmi3Status_fmi3OK {
         let _ = catch_unwind(AssertUnwindSafe(|| {
-            // SAFETY: `c` is a live Handle<S> (checked by with_instance) made
-            // by Box::into_raw in `instantiate`; it is freed once, here.
-            drop(unsafe { Box::from_raw(c.cast::<Handle<S>>()) });
+            // SAFETY: `c` is a live instance (checked by with_instance) made
+            // by `instantiate`; it is freed once, here.
+            unsafe { free_tagged::<Instance3<S>>(c) };
         }));
     }
 }
@@ -490,8 +409,42 @@ pub unsafe fn enter_initialization_mode<S: Slave>(
     unsafe { with_instance::<S>(c, Call3::EnterInitializationMode, body) }
 }
 
-/// A getter of a type with variables: the slices, the trace, NULL arrays
-/// refused, then the method.
+/// A get or set of a type with variables: the value references as a
+/// slice and the values as `values()` makes them, the trace `trace` writes
+/// from both, a NULL array refused, then `method`.
+///
+/// # Safety
+/// `c` as for [`free_instance`]; `vr` is NULL or holds `nvr` elements;
+/// `values` upholds the contract of the pointer it reads.
+unsafe fn value_call<S: Slave, V>(
+    c: fmi3Instance,
+    call: Call3,
+    (vr, nvr): (*const fmi3ValueReference, usize),
+    values: impl FnOnce() -> Option<V>,
+    trace: impl FnOnce(Option<&[fmi3ValueReference]>, Option<&V>) -> String,
+    method: impl FnOnce(&mut Instance3<S>, &[fmi3ValueReference], V) -> Status,
+) -> fmi3Status {
+    let body = |i: &mut Instance3<S>| {
+        // SAFETY: per this function's contract.
+        let vrs = unsafe { input(vr, nvr) };
+        let values = values();
+        i.trace(|| trace(vrs, values.as_ref()));
+        match (vrs, values) {
+            (Some(vrs), Some(values)) => method(i, vrs, values),
+            (None, _) => i.argument_error(call, "valueReferences[] is NULL"),
+            (_, None) => i.argument_error(call, "values[] is NULL"),
+        }
+    };
+    // SAFETY: per this function's contract.
+    unsafe { with_instance::<S>(c, call, body) }
+}
+
+/// The trace of a get: the function, the value references and the counts.
+fn get_trace(call: Call3, vrs: Option<&[fmi3ValueReference]>, nvr: usize, n: usize) -> String {
+    format!("{}(vr={}, nvr={nvr}, nValues={n})", call.name(), list(vrs))
+}
+
+/// A getter of a type with variables ([`value_call`]).
 macro_rules! get_call {
     ($(#[$doc:meta])* $name:ident, $call:ident, $t:ty, $method:ident) => {
         $(#[$doc])*
@@ -506,24 +459,17 @@ macro_rules! get_call {
             value: *mut $t,
             n_values: usize,
         ) -> fmi3Status {
-            const CALL: Call3 = Call3::$call;
-            let body = |i: &mut Instance3<S>| {
-                // SAFETY: per this function's contract.
-                let (vrs, out) = unsafe { (input(vr, nvr), output(value, n_values)) };
-                i.trace(|| format!("{}(vr={}, nvr={nvr}, nValues={n_values})", CALL.name(), list(vrs)));
-                match (vrs, out) {
-                    (Some(vrs), Some(out)) => i.$method(vrs, out),
-                    (None, _) => i.argument_error(CALL, "valueReferences[] is NULL"),
-                    (_, None) => i.argument_error(CALL, "values[] is NULL"),
-                }
-            };
             // SAFETY: per this function's contract.
-            unsafe { with_instance::<S>(c, CALL, body) }
+            let values = || unsafe { output(value, n_values) };
+            let trace = |vrs: Option<&[fmi3ValueReference]>, _: Option<&_>| get_trace(Call3::$call, vrs, nvr, n_values);
+            let method = |i: &mut Instance3<S>, vrs: &[fmi3ValueReference], out| i.$method(vrs, out);
+            // SAFETY: per this function's contract.
+            unsafe { value_call(c, Call3::$call, (vr, nvr), values, trace, method) }
         }
     };
 }
 
-/// A setter of a type with variables, like [`get_call!`].
+/// A setter of a type with variables ([`value_call`]).
 macro_rules! set_call {
     ($(#[$doc:meta])* $name:ident, $call:ident, $t:ty, $method:ident) => {
         $(#[$doc])*
@@ -538,26 +484,19 @@ macro_rules! set_call {
             value: *const $t,
             n_values: usize,
         ) -> fmi3Status {
-            const CALL: Call3 = Call3::$call;
-            let body = |i: &mut Instance3<S>| {
-                // SAFETY: per this function's contract.
-                let (vrs, values) = unsafe { (input(vr, nvr), input(value, n_values)) };
-                i.trace(|| {
-                    format!(
-                        "{}(vr={}, nvr={nvr}, values={}, nValues={n_values})",
-                        CALL.name(),
-                        list(vrs),
-                        list(values)
-                    )
-                });
-                match (vrs, values) {
-                    (Some(vrs), Some(values)) => i.$method(vrs, values),
-                    (None, _) => i.argument_error(CALL, "valueReferences[] is NULL"),
-                    (_, None) => i.argument_error(CALL, "values[] is NULL"),
-                }
-            };
             // SAFETY: per this function's contract.
-            unsafe { with_instance::<S>(c, CALL, body) }
+            let values = || unsafe { input(value, n_values) };
+            let trace = |vrs: Option<&[fmi3ValueReference]>, values: Option<&&[$t]>| {
+                format!(
+                    "{}(vr={}, nvr={nvr}, values={}, nValues={n_values})",
+                    Call3::$call.name(),
+                    list(vrs),
+                    list(values.copied())
+                )
+            };
+            let method = |i: &mut Instance3<S>, vrs: &[fmi3ValueReference], values| i.$method(vrs, values);
+            // SAFETY: per this function's contract.
+            unsafe { value_call(c, Call3::$call, (vr, nvr), values, trace, method) }
         }
     };
 }
@@ -598,32 +537,24 @@ pub unsafe fn get_string<S: Slave>(
     value: *mut fmi3String,
     n_values: usize,
 ) -> fmi3Status {
-    const CALL: Call3 = Call3::GetString;
-    let body = |i: &mut Instance3<S>| {
-        // SAFETY: per this function's contract.
-        let (vrs, out) = unsafe { (input(vr, nvr), output(value, n_values)) };
-        i.trace(|| {
-            format!(
-                "fmi3GetString(vr={}, nvr={nvr}, nValues={n_values})",
-                list(vrs)
-            )
-        });
-        match (vrs, out) {
-            (Some(vrs), Some(out)) => match i.get_string(vrs, out.len()) {
-                Ok(strings) => {
-                    for (o, s) in out.iter_mut().zip(strings) {
-                        *o = s.as_ptr();
-                    }
-                    Status::Ok
-                }
-                Err(s) => s,
-            },
-            (None, _) => i.argument_error(CALL, "valueReferences[] is NULL"),
-            (_, None) => i.argument_error(CALL, "values[] is NULL"),
+    // SAFETY: per this function's contract.
+    let values = || unsafe { output(value, n_values) };
+    let trace = |vrs: Option<&[fmi3ValueReference]>, _: Option<&_>| {
+        get_trace(Call3::GetString, vrs, nvr, n_values)
+    };
+    let method = |i: &mut Instance3<S>, vrs: &[fmi3ValueReference], out: &mut [fmi3String]| match i
+        .get_string(vrs, out.len())
+    {
+        Ok(strings) => {
+            for (o, s) in out.iter_mut().zip(strings) {
+                *o = s.as_ptr();
+            }
+            Status::Ok
         }
+        Err(s) => s,
     };
     // SAFETY: per this function's contract.
-    unsafe { with_instance::<S>(c, CALL, body) }
+    unsafe { value_call(c, Call3::GetString, (vr, nvr), values, trace, method) }
 }
 
 /// fmi3SetString.
@@ -910,40 +841,8 @@ pub unsafe fn activate_model_partition<S: Slave>(c: fmi3Instance) -> fmi3Status 
 
 // ---- FMU states -----------------------------------------------------------
 
-/// Stores `snapshot` in `*slot`: a new allocation when `*slot` is NULL, else
-/// in place of the FMU state `*slot` points to.
-///
-/// # Safety
-/// `slot` is valid for reads and writes; `*slot` is NULL or an FMU state of `S`.
-unsafe fn store<S: Slave>(
-    i: &mut Instance3<S>,
-    call: Call3,
-    slot: *mut fmi3FMUState,
-    snapshot: Snapshot<S>,
-) -> Status {
-    // SAFETY: per this function's contract.
-    let existing = unsafe { *slot };
-    if existing.is_null() {
-        // SAFETY: per this function's contract.
-        unsafe { *slot = new_state(snapshot) };
-        return Status::Ok;
-    }
-    // SAFETY: per this function's contract.
-    match unsafe { fmu_state::<S>(existing) } {
-        Some(b) => {
-            b.snapshot = snapshot;
-            Status::Ok
-        }
-        None => i.argument_error(
-            call,
-            "*FMUState is neither NULL nor an FMU state of this FMU",
-        ),
-    }
-}
-
-fn slot_ok(slot: *mut fmi3FMUState) -> bool {
-    !slot.is_null() && slot.is_aligned()
-}
+/// What storing an FMU state in a slot that holds something else logs.
+const FOREIGN_SLOT: &str = "*FMUState is neither NULL nor an FMU state of this FMU";
 
 /// fmi3GetFMUState.
 ///
@@ -959,7 +858,11 @@ pub unsafe fn get_fmu_state<S: Slave>(c: fmi3Instance, state: *mut fmi3FMUState)
         }
         match i.get_fmu_state() {
             // SAFETY: `state` checked above; per this function's contract.
-            Ok(snapshot) => unsafe { store(i, CALL, state, snapshot) },
+            Ok(snapshot) => unsafe {
+                store_tagged(state, STATE_TAG, snapshot, || {
+                    i.argument_error(CALL, FOREIGN_SLOT)
+                })
+            },
             Err(s) => s,
         }
     };
@@ -977,7 +880,7 @@ pub unsafe fn set_fmu_state<S: Slave>(c: fmi3Instance, state: fmi3FMUState) -> f
         i.trace(|| "fmi3SetFMUState()".to_owned());
         // SAFETY: per this function's contract.
         match unsafe { fmu_state::<S>(state) } {
-            Some(b) => i.set_fmu_state(&b.snapshot),
+            Some(b) => i.set_fmu_state(b),
             None => i.argument_error(CALL, "FMUState is not an FMU state of this FMU"),
         }
     };
@@ -1010,10 +913,10 @@ pub unsafe fn free_fmu_state<S: Slave>(c: fmi3Instance, state: *mut fmi3FMUState
         if unsafe { fmu_state::<S>(existing) }.is_none() {
             return i.argument_error(CALL, "*FMUState is not an FMU state of this FMU");
         }
-        // SAFETY: a live StateBox<S> (tag checked) made by Box::into_raw in
-        // new_state; freed once, and the importer's pointer set to NULL.
+        // SAFETY: a live FMU state (tag checked) made by `store`; freed
+        // once, and the importer's pointer set to NULL.
         unsafe {
-            drop(Box::from_raw(existing.cast::<StateBox<S>>()));
+            free_tagged::<Snapshot<S>>(existing);
             *state = ptr::null_mut();
         }
         Status::Ok
@@ -1042,7 +945,7 @@ pub unsafe fn serialized_fmu_state_size<S: Slave>(
         if size.is_null() || !size.is_aligned() {
             return i.argument_error(CALL, "size is NULL");
         }
-        match i.serialized_fmu_state_size(&b.snapshot) {
+        match i.serialized_fmu_state_size(b) {
             Ok(n) => {
                 // SAFETY: checked above (contract).
                 unsafe { put(size, n) };
@@ -1075,7 +978,7 @@ pub unsafe fn serialize_fmu_state<S: Slave>(
         };
         // SAFETY: per this function's contract.
         match unsafe { output(bytes, size) } {
-            Some(out) => i.serialize_fmu_state(&b.snapshot, out),
+            Some(out) => i.serialize_fmu_state(b, out),
             None => i.argument_error(CALL, "serializedState is NULL"),
         }
     };
@@ -1107,7 +1010,11 @@ pub unsafe fn deserialize_fmu_state<S: Slave>(
         };
         match i.deserialize_fmu_state(data) {
             // SAFETY: `state` checked above; per this function's contract.
-            Ok(snapshot) => unsafe { store(i, CALL, state, snapshot) },
+            Ok(snapshot) => unsafe {
+                store_tagged(state, STATE_TAG, snapshot, || {
+                    i.argument_error(CALL, FOREIGN_SLOT)
+                })
+            },
             Err(s) => s,
         }
     };

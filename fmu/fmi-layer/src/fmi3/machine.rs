@@ -29,7 +29,7 @@
 //! As in the FMI 2.0 table, fmi3FreeInstance and fmi3FreeFMUState are legal
 //! in the Fatal state so that the importer can give memory back.
 
-use crate::machine::{Interface, State};
+use crate::machine::{Serves, State};
 
 /// An FMI 3.0 state an instance of this layer can be in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -85,14 +85,10 @@ impl State3 {
     }
 }
 
-/// Which instances a function serves.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Serves3 {
-    /// Both interfaces (the common functions, FMI 3.0 section 2.3).
-    Both,
-    /// One interface only (Model Exchange section 3.2, Co-Simulation 4.2).
-    Only(Interface),
-}
+/// Which instances a function serves: the FMI 2.0 table's [`Serves`]
+/// (both interfaces: the common functions, FMI 3.0 section 2.3; one
+/// interface only: Model Exchange section 3.2, Co-Simulation 4.2).
+pub type Serves3 = Serves;
 
 /// Every FMI 3.0 function that takes an instance.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -171,46 +167,7 @@ pub enum Call3 {
     ActivateModelPartition,
 }
 
-impl Call3 {
-    /// The C name of the function.
-    pub const fn name(self) -> &'static str {
-        TABLE[self as usize].1
-    }
-
-    /// Which instances the function serves.
-    pub const fn serves(self) -> Serves3 {
-        TABLE[self as usize].2
-    }
-
-    /// Whether the function serves instances of `interface`.
-    pub const fn serves_interface(self, interface: Interface) -> bool {
-        match self.serves() {
-            Serves3::Both => true,
-            Serves3::Only(i) => i as u8 == interface as u8,
-        }
-    }
-
-    /// Whether the call is legal in `state` (its column of the table).
-    pub const fn allowed_in(self, state: State3) -> bool {
-        TABLE[self as usize].3[state.index()]
-    }
-
-    /// Whether the call is legal on an instance of `interface` in `state`.
-    pub const fn legal(self, interface: Interface, state: State3) -> bool {
-        self.serves_interface(interface) && self.allowed_in(state)
-    }
-
-    /// Every call, in the row order of [`TABLE`].
-    pub fn all() -> impl Iterator<Item = Call3> {
-        TABLE.iter().map(|row| row.0)
-    }
-}
-
-const Y: bool = true;
-const N: bool = false;
-const BOTH: Serves3 = Serves3::Both;
-const CS: Serves3 = Serves3::Only(Interface::CoSimulation);
-const ME: Serves3 = Serves3::Only(Interface::ModelExchange);
+crate::machine::call_table!(Call3, State3);
 
 /// A get of a variable: from Initialization Mode on.
 const GET: [bool; 8] = [N, Y, Y, Y, Y, Y, Y, N];
@@ -313,19 +270,11 @@ pub const TABLE: [(Call3, &str, Serves3, [bool; 8]); 71] = [
     (Call3::ActivateModelPartition,          "fmi3ActivateModelPartition",          BOTH, NEVER),
 ];
 
-// Row i of the table is the call with discriminant i.
-const _: () = {
-    let mut i = 0;
-    while i < TABLE.len() {
-        assert!(TABLE[i].0 as usize == i, "TABLE rows out of order");
-        i += 1;
-    }
-};
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::machine::Call;
+    use crate::machine::Interface;
 
     #[test]
     fn every_call_has_its_row_and_c_name() {

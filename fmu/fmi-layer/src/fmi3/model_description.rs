@@ -23,76 +23,27 @@
 //!   inputs are held over a step (what the FMI 2.0 archive does when no
 //!   derivative is set, as fmpy does).
 
-use std::collections::HashSet;
-
 use super::instance::{fmi3_type_name, time_vr};
 use crate::guid::guid_of;
-use crate::model_description::{XmlWriter, allowed_initials, format_f64, is_initial_unknown_in};
+use crate::model_description::{
+    XmlWriter, attr, bool_attr, is_initial_unknown_in, log_categories_and_default_experiment,
+    push_type_attrs, unit_definitions, used_units, variable_attrs,
+};
 use crate::model_exchange::info_of;
 use crate::slave::Slave;
-use crate::variables::{Causality, ModelInfo, Start, ValueReference, VarType, Variable};
-
-fn attr(key: &'static str, value: impl Into<String>) -> (&'static str, String) {
-    (key, value.into())
-}
-
-fn bool_attr(key: &'static str, value: bool) -> (&'static str, String) {
-    (key, if value { "true" } else { "false" }.to_owned())
-}
+use crate::variables::{Causality, ModelInfo, Start, ValueReference, Variable};
 
 fn list(vrs: &[ValueReference]) -> String {
     vrs.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
 }
 
-/// Integer min/max are stored as `f64` in the table; written as integers.
-fn integer_bound(x: f64) -> String {
-    if x.fract() == 0.0 && x >= f64::from(i32::MIN) && x <= f64::from(i32::MAX) {
-        format!("{}", x as i64)
-    } else {
-        format_f64(x)
-    }
-}
-
 fn variable(w: &mut XmlWriter, vr: ValueReference, v: &Variable) {
-    let mut attrs = vec![attr("name", v.name), attr("valueReference", vr.to_string())];
-    if !v.description.is_empty() {
-        attrs.push(attr("description", v.description));
-    }
-    attrs.push(attr("causality", v.causality.keyword()));
-    attrs.push(attr("variability", v.variability.keyword()));
-    if let Some(initial) = v.initial
-        && !allowed_initials(v.causality, v.variability).is_empty()
-    {
-        attrs.push(attr("initial", initial.keyword()));
-    }
-    if v.var_type == VarType::Real {
-        if let Some(unit) = v.unit {
-            attrs.push(attr("unit", unit));
-        }
-        if let Some(display_unit) = v.display_unit {
-            attrs.push(attr("displayUnit", display_unit));
-        }
-    }
-    let bound = |x: f64| match v.var_type {
-        VarType::Integer => integer_bound(x),
-        _ => format_f64(x),
+    let mut attrs = variable_attrs(vr as usize, v);
+    push_type_attrs(&mut attrs, v);
+    let string_start = match v.start {
+        Some(Start::String(x)) => Some(x),
+        _ => None,
     };
-    if matches!(v.var_type, VarType::Real | VarType::Integer) {
-        if let Some(min) = v.min {
-            attrs.push(attr("min", bound(min)));
-        }
-        if let Some(max) = v.max {
-            attrs.push(attr("max", bound(max)));
-        }
-    }
-    let mut string_start = None;
-    match v.start {
-        Some(Start::Real(x)) => attrs.push(attr("start", format_f64(x))),
-        Some(Start::Integer(x)) => attrs.push(attr("start", x.to_string())),
-        Some(Start::Boolean(x)) => attrs.push(bool_attr("start", x)),
-        Some(Start::String(x)) => string_start = Some(x),
-        None => {}
-    }
     if let Some(state) = v.derivative {
         attrs.push(attr("derivative", state.to_string()));
     }
@@ -140,6 +91,28 @@ fn unknowns(
     }
 }
 
+/// The attributes of the ModelExchange or CoSimulation element: those the
+/// two share, then `own`.
+fn interface_attrs<S: Slave>(
+    model_identifier: &str,
+    own: impl IntoIterator<Item = (&'static str, String)>,
+) -> Vec<(&'static str, String)> {
+    let mut attrs = vec![
+        attr("modelIdentifier", model_identifier),
+        bool_attr("needsExecutionTool", false),
+        bool_attr("canBeInstantiatedOnlyOncePerProcess", false),
+        bool_attr("canGetAndSetFMUState", true),
+        bool_attr("canSerializeFMUState", true),
+        bool_attr(
+            "providesDirectionalDerivative",
+            S::PROVIDES_DIRECTIONAL_DERIVATIVE,
+        ),
+        bool_attr("providesAdjointDerivatives", false),
+    ];
+    attrs.extend(own);
+    attrs
+}
+
 /// The FMI 3.0 modelDescription.xml of model `S` with `model_identifier`
 /// (the name of its FMI 3.0 library): Co-Simulation, and Model Exchange
 /// when the model offers it. Deterministic: the same table gives the same
@@ -168,112 +141,30 @@ pub fn model_description_fmi3_xml_of<S: Slave>(model_identifier: &str) -> String
         w.blank();
         w.empty_wrapped(
             "ModelExchange",
-            &[
-                attr("modelIdentifier", model_identifier),
-                bool_attr("needsExecutionTool", false),
-                bool_attr("canBeInstantiatedOnlyOncePerProcess", false),
-                bool_attr("canGetAndSetFMUState", true),
-                bool_attr("canSerializeFMUState", true),
-                bool_attr(
-                    "providesDirectionalDerivative",
-                    S::PROVIDES_DIRECTIONAL_DERIVATIVE,
-                ),
-                bool_attr("providesAdjointDerivatives", false),
-                bool_attr("needsCompletedIntegratorStep", true),
-            ],
+            &interface_attrs::<S>(
+                model_identifier,
+                [bool_attr("needsCompletedIntegratorStep", true)],
+            ),
         );
     }
     w.blank();
     w.empty_wrapped(
         "CoSimulation",
-        &[
-            attr("modelIdentifier", model_identifier),
-            bool_attr("needsExecutionTool", false),
-            bool_attr("canBeInstantiatedOnlyOncePerProcess", false),
-            bool_attr("canGetAndSetFMUState", true),
-            bool_attr("canSerializeFMUState", true),
-            bool_attr(
-                "providesDirectionalDerivative",
-                S::PROVIDES_DIRECTIONAL_DERIVATIVE,
-            ),
-            bool_attr("providesAdjointDerivatives", false),
-            bool_attr("canHandleVariableCommunicationStepSize", true),
-            bool_attr("canInterpolateInputs", false),
-            attr("maxOutputDerivativeOrder", "0"),
-            bool_attr("providesIntermediateUpdate", false),
-            bool_attr("canReturnEarlyAfterIntermediateUpdate", false),
-            bool_attr("hasEventMode", false),
-        ],
+        &interface_attrs::<S>(
+            model_identifier,
+            [
+                bool_attr("canHandleVariableCommunicationStepSize", true),
+                bool_attr("canInterpolateInputs", false),
+                attr("maxOutputDerivativeOrder", "0"),
+                bool_attr("providesIntermediateUpdate", false),
+                bool_attr("canReturnEarlyAfterIntermediateUpdate", false),
+                bool_attr("hasEventMode", false),
+            ],
+        ),
     );
 
-    let used: HashSet<&str> = info
-        .variables
-        .iter()
-        .filter_map(|v| v.unit)
-        .chain(std::iter::once("s"))
-        .collect();
-    let units: Vec<_> = info
-        .units
-        .iter()
-        .filter(|u| used.contains(u.name))
-        .collect();
-    if !units.is_empty() {
-        w.blank();
-        w.open("UnitDefinitions", &[]);
-        for unit in units {
-            w.open("Unit", &[attr("name", unit.name)]);
-            let b = unit.base;
-            let base_attrs: Vec<_> = [
-                ("kg", b.kg),
-                ("m", b.m),
-                ("s", b.s),
-                ("A", b.a),
-                ("K", b.k),
-                ("mol", b.mol),
-                ("cd", b.cd),
-                ("rad", b.rad),
-            ]
-            .iter()
-            .filter(|(_, e)| *e != 0)
-            .map(|(k, e)| (*k, e.to_string()))
-            .collect();
-            w.empty("BaseUnit", &base_attrs);
-            for du in unit.display_units {
-                let mut du_attrs =
-                    vec![attr("name", du.name), attr("factor", format_f64(du.factor))];
-                if du.offset != 0.0 {
-                    du_attrs.push(attr("offset", format_f64(du.offset)));
-                }
-                w.empty("DisplayUnit", &du_attrs);
-            }
-            w.close("Unit");
-        }
-        w.close("UnitDefinitions");
-    }
-
-    if !info.log_categories.is_empty() {
-        w.blank();
-        w.open("LogCategories", &[]);
-        for c in info.log_categories {
-            let mut attrs = vec![attr("name", c.name)];
-            if !c.description.is_empty() {
-                attrs.push(attr("description", c.description));
-            }
-            w.empty("Category", &attrs);
-        }
-        w.close("LogCategories");
-    }
-
-    w.blank();
-    let de = info.default_experiment;
-    w.empty(
-        "DefaultExperiment",
-        &[
-            attr("startTime", format_f64(de.start_time)),
-            attr("stopTime", format_f64(de.stop_time)),
-            attr("stepSize", format_f64(de.step_size)),
-        ],
-    );
+    unit_definitions(&mut w, &used_units(info, &["s"]));
+    log_categories_and_default_experiment(&mut w, info);
 
     w.blank();
     w.open("ModelVariables", &[]);
