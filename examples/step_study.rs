@@ -13,7 +13,16 @@
 //! adaptive integrator, the accepted and rejected steps per simulated
 //! second.
 //!
-//! `cargo run --release --example step_study` prints a Markdown table.
+//! The settings: RK4 at 1 to 10 ms; DOPRI5 (`tolerance`) at its default
+//! `max_step` of 3 ms and at 10 ms; the linearly implicit Rosenbrock-W
+//! method (`implicit_servos`) at `max_step` 10 ms. Besides the errors, each
+//! row gives the derivative evaluations per simulated second (the
+//! deterministic cost, output refreshes included).
+//!
+//! `cargo run --release --example step_study [SUBSTRING]` prints a
+//! Markdown table: every setting, or only those whose label contains
+//! SUBSTRING (e.g. `ROW`; RK4 at 1 ms is always printed, for comparison).
+//! `STEP_STUDY_RUNS=1` times one run per setting instead of three.
 
 use fish::model::{Fish, Inputs, Params};
 use std::time::Instant;
@@ -29,12 +38,13 @@ struct Trace {
     power: Vec<f64>,
     seconds: f64,
     steps: (u64, u64),
+    evaluations: u64,
 }
 
-fn run(params: Params, inputs: Inputs) -> Trace {
+fn run(params: Params, inputs: Inputs, runs: usize) -> Trace {
     let mut best = f64::INFINITY;
     let mut trace = None;
-    for _ in 0..3 {
+    for _ in 0..runs.max(1) {
         let mut fish = Fish::new(params).expect("valid parameters");
         fish.place_tail_on_reference(&inputs).expect("reference");
         let mut t = Trace {
@@ -45,7 +55,9 @@ fn run(params: Params, inputs: Inputs) -> Trace {
             power: Vec::with_capacity(STEPS),
             seconds: 0.0,
             steps: (0, 0),
+            evaluations: 0,
         };
+        let evaluations = fish.evaluations();
         let start = Instant::now();
         for _ in 0..STEPS {
             fish.advance(&inputs, COMM).expect("step");
@@ -62,6 +74,7 @@ fn run(params: Params, inputs: Inputs) -> Trace {
         }
         let elapsed = start.elapsed().as_secs_f64();
         t.steps = fish.adaptive_steps();
+        t.evaluations = fish.evaluations() - evaluations;
         if elapsed < best {
             best = elapsed;
             t.seconds = elapsed;
@@ -113,20 +126,70 @@ fn main() {
             },
         ),
     ];
-    let cases: Vec<(String, f64, f64)> = [1e-3, 2e-3, 5e-3, 1e-2]
-        .iter()
-        .map(|&dt| (format!("RK4 {} ms", dt * 1e3), dt, 0.0))
-        .chain(
-            [1e-3, 1e-4, 1e-5, 1e-6, 1e-7]
-                .iter()
-                .map(|&tol| (format!("DP5 tol {tol:e}"), 0.01, tol)),
-        )
-        .collect();
+    // Each case: its label and the parameters it changes from the base.
+    type Case = (String, Box<dyn Fn(Params) -> Params>);
+    let mut cases: Vec<Case> = Vec::new();
+    for dt in [1e-3, 2e-3, 5e-3, 1e-2] {
+        cases.push((
+            format!("RK4 {} ms", dt * 1e3),
+            Box::new(move |p| Params {
+                internal_step: dt,
+                ..p
+            }),
+        ));
+    }
+    for tol in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7] {
+        cases.push((
+            format!("DP5 tol {tol:e}"),
+            Box::new(move |p| Params {
+                internal_step: 0.01,
+                tolerance: tol,
+                ..p
+            }),
+        ));
+    }
+    // DOPRI5 without the 3 ms cap (max_step 10 ms): stability in the
+    // friction band is left to its step control.
+    for tol in [1e-5, 1e-6, 1e-7] {
+        cases.push((
+            format!("DP5 10 ms tol {tol:e}"),
+            Box::new(move |p| Params {
+                internal_step: 0.01,
+                tolerance: tol,
+                max_step: 0.01,
+                ..p
+            }),
+        ));
+    }
+    // The linearly implicit Rosenbrock-W method (`implicit_servos`) at
+    // max_step 10 ms, a whole communication step.
+    for tol in [1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8] {
+        cases.push((
+            format!("ROW tol {tol:e}"),
+            Box::new(move |p| Params {
+                internal_step: 0.01,
+                tolerance: tol,
+                max_step: 0.01,
+                implicit_servos: true,
+                ..p
+            }),
+        ));
+    }
+    // `step_study [substring]`: only the cases whose label contains it
+    // (RK4 1 ms is always run, for comparison); STEP_STUDY_RUNS timing runs
+    // per case (3 unless set).
+    let filter = std::env::args().nth(1).unwrap_or_default();
+    cases.retain(|(label, _)| label.contains(&filter) || label == "RK4 1 ms");
+    let runs: usize = std::env::var("STEP_STUDY_RUNS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(3);
     println!(
         "| operating point | integrator | max pos. error | max joint angle error | max thrust error / rms | \
-         mean speed rel. error | mean power rel. error | us per simulated s | steps/s (rejected) |"
+         mean speed rel. error | mean power rel. error | us per simulated s | steps/s (rejected) | \
+         evaluations/s |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
     for (name, ideal, inputs) in points {
         let base = Params {
             ideal_servo: ideal,
@@ -138,17 +201,12 @@ fn main() {
                 ..base
             },
             inputs,
+            1,
         );
         let thrust_rms = rms(&reference.thrust);
-        for (label, dt, tol) in &cases {
-            let t = run(
-                Params {
-                    internal_step: *dt,
-                    tolerance: *tol,
-                    ..base
-                },
-                inputs,
-            );
+        for (label, make) in &cases {
+            let params = make(base);
+            let t = run(params, inputs, runs);
             let pos = max_diff(&t.pos, &reference.pos, |a, b| {
                 ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
             });
@@ -162,18 +220,19 @@ fn main() {
             let speed = (mean(&t.speed) / mean(&reference.speed) - 1.0).abs();
             let power = (mean(&t.power) / mean(&reference.power) - 1.0).abs();
             let per_s = t.seconds / (STEPS as f64 * COMM) * 1e6;
-            let steps = if *tol > 0.0 {
-                let sim = STEPS as f64 * COMM;
+            let sim = STEPS as f64 * COMM;
+            let evals = t.evaluations as f64 / sim;
+            let steps = if params.tolerance > 0.0 {
                 format!(
                     "{:.0} ({:.0})",
                     t.steps.0 as f64 / sim,
                     t.steps.1 as f64 / sim
                 )
             } else {
-                format!("{:.0}", 1.0 / dt)
+                format!("{:.0}", 1.0 / params.internal_step)
             };
             println!(
-                "| {name} | {label} | {pos:.1e} m | {joint:.1e} rad | {thrust:.1e} | {speed:.1e} | {power:.1e} | {per_s:.0} | {steps} |"
+                "| {name} | {label} | {pos:.1e} m | {joint:.1e} rad | {thrust:.1e} | {speed:.1e} | {power:.1e} | {per_s:.0} | {steps} | {evals:.0} |"
             );
         }
     }

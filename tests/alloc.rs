@@ -135,16 +135,18 @@ fn callbacks() -> fmi2CallbackFunctions {
 /// Instantiates, sets up and initializes a fish at t = 0 (the strings are
 /// made before, so that only the FMU's own allocations are in `f`).
 fn instantiate_and_init(name: &CString, g: &CString, cb: &fmi2CallbackFunctions) -> fmi2Component {
-    instantiate_with_tolerance(name, g, cb, 0.0)
+    instantiate_with_tolerance(name, g, cb, 0.0, false)
 }
 
 /// As [`instantiate_and_init`], with the parameter `tolerance` set (0: the
-/// default fixed-step RK4; > 0: the adaptive integrator).
+/// default fixed-step RK4; > 0: the adaptive integrator, the linearly
+/// implicit one with `implicit`).
 fn instantiate_with_tolerance(
     name: &CString,
     g: &CString,
     cb: &fmi2CallbackFunctions,
     tolerance: f64,
+    implicit: bool,
 ) -> fmi2Component {
     // SAFETY: valid strings and callbacks; then a live instance in the
     // standard's call sequence.
@@ -161,6 +163,9 @@ fn instantiate_with_tolerance(
         assert!(!c.is_null());
         let vr = fish::table::Var::Tolerance.vr();
         assert_eq!(fmi2SetReal(c, &vr, 1, &tolerance), OK);
+        let vr = fish::table::Var::ImplicitServos.vr();
+        let on = implicit as fmi2Boolean;
+        assert_eq!(fmi2SetBoolean(c, &vr, 1, &on), OK);
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(fmi2EnterInitializationMode(c), OK);
         assert_eq!(fmi2ExitInitializationMode(c), OK);
@@ -180,10 +185,10 @@ fn strings() -> (CString, CString) {
 const STATE_LEN: usize = 12 + 2 * 2 + 1;
 
 /// `fmi2DoStep` of `h` seconds after 10 warm-up steps, 100 steps counted.
-fn do_step_heap(h: f64, tolerance: f64) -> Heap {
+fn do_step_heap(h: f64, tolerance: f64, implicit: bool) -> Heap {
     let (name, g) = strings();
     let cb = callbacks();
-    let c = instantiate_with_tolerance(&name, &g, &cb, tolerance);
+    let c = instantiate_with_tolerance(&name, &g, &cb, tolerance, implicit);
     let mut t = 0.0;
     let step = |t: &mut f64| {
         // SAFETY: a live, initialized instance.
@@ -210,14 +215,22 @@ const STEPS: usize = 100;
 #[test]
 fn do_step_allocates_nothing_after_warm_up() {
     // 10 ms (10 internal steps) and 1 ms (one internal step) communication
-    // steps, with RK4 and with the adaptive integrator: the model's
-    // scratch, the integrators' stages and the layer's buffers are all
-    // allocated at instantiation.
-    for (h, tolerance) in [(0.01, 0.0), (0.001, 0.0), (0.01, 1e-6), (0.001, 1e-6)] {
-        let heap = do_step_heap(h, tolerance);
+    // steps, with RK4 and with the adaptive integrators (Dormand-Prince
+    // and the linearly implicit one): the model's scratch, the
+    // integrators' stages and the layer's buffers are all allocated at
+    // instantiation.
+    for (h, tolerance, implicit) in [
+        (0.01, 0.0, false),
+        (0.001, 0.0, false),
+        (0.01, 1e-6, false),
+        (0.001, 1e-6, false),
+        (0.01, 1e-6, true),
+        (0.001, 1e-6, true),
+    ] {
+        let heap = do_step_heap(h, tolerance, implicit);
         println!(
-            "fmi2DoStep of {h} s, tolerance {tolerance}: {} allocations, {} bytes over {STEPS} steps \
-             (first sizes {:?})",
+            "fmi2DoStep of {h} s, tolerance {tolerance}, implicit {implicit}: {} allocations, \
+             {} bytes over {STEPS} steps (first sizes {:?})",
             heap.allocs, heap.allocated, heap.sizes
         );
         assert_eq!(

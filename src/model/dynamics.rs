@@ -200,7 +200,7 @@ pub(super) fn evaluate<S: Real>(
 /// their columns of M leave rhs, and their rows become `u_dot_c = a_c`.
 /// The rows before elimination are kept in `ws.prescribed_mass` and
 /// `ws.prescribed_rhs`, from which the constraint forces are recorded.
-fn eliminate_prescribed<S: Real>(body: &Body, dof: usize, ws: &mut Workspace<S>) {
+pub(super) fn eliminate_prescribed<S: Real>(body: &Body, dof: usize, ws: &mut Workspace<S>) {
     // Prescribed accelerations: the clamped head, the ideal joints (the
     // servo-driven ones: a passive joint moves freely).
     let p = &body.params;

@@ -59,6 +59,7 @@ use super::integrator::{OdeSystem, Rk4};
 use super::jacobian::{self, Tangent};
 use super::layout::Layout;
 use super::params::Params;
+use super::rosenbrock::RosenbrockW;
 use super::step_policy::{self, Plan};
 use super::tail::Link;
 use super::workspace::Workspace;
@@ -81,6 +82,7 @@ pub struct Fish {
     backup: Vec<f64>,
     rk4: Rk4,
     dopri: Dopri5,
+    rosenbrock: RosenbrockW,
     ws: Workspace,
     outputs: Outputs,
     /// dy/dt of the output refresh, before it is kept in the outputs.
@@ -115,6 +117,7 @@ impl Fish {
             backup: vec![0.0; layout.len()],
             rk4: Rk4::new(layout.len()),
             dopri: Dopri5::new(layout.len()),
+            rosenbrock: RosenbrockW::new(layout.len(), n),
             ws: Workspace::new(n),
             outputs: Outputs {
                 joints: vec![JointOutput::default(); n],
@@ -212,10 +215,13 @@ impl Fish {
         self.command = Some(CommandHold { index, references });
     }
 
-    /// Accepted and rejected steps of the adaptive integrator so far (zero
-    /// with fixed-step RK4), for studies of its cost.
+    /// Accepted and rejected steps of the adaptive integrators (DOPRI5
+    /// and the linearly implicit one, summed) so far (zero with fixed-step
+    /// RK4), for studies of their cost.
     pub fn adaptive_steps(&self) -> (u64, u64) {
-        self.dopri.counts()
+        let (a, r) = self.dopri.counts();
+        let (a_w, r_w) = self.rosenbrock.counts();
+        (a + a_w, r + r_w)
     }
 
     /// Derivative evaluations computed so far (those the memo answered do
@@ -455,19 +461,24 @@ impl Fish {
             record: None,
             command,
         };
+        let adaptive_error = |e| match e {
+            AdaptiveError::System(e) => e,
+            AdaptiveError::StepSizeTooSmall { t, h } => {
+                ModelError::StepSizeTooSmall { time: t, step: h }
+            }
+            AdaptiveError::TooManySteps { t, attempts } => {
+                ModelError::TooManySteps { time: t, attempts }
+            }
+        };
         match plan {
             Plan::Adaptive(tol) => self
                 .dopri
                 .advance(&mut sys, &tol, t, &mut self.state, h)
-                .map_err(|e| match e {
-                    AdaptiveError::System(e) => e,
-                    AdaptiveError::StepSizeTooSmall { t, h } => {
-                        ModelError::StepSizeTooSmall { time: t, step: h }
-                    }
-                    AdaptiveError::TooManySteps { t, attempts } => {
-                        ModelError::TooManySteps { time: t, attempts }
-                    }
-                }),
+                .map_err(adaptive_error),
+            Plan::LinearlyImplicit(tol) => self
+                .rosenbrock
+                .advance(&mut sys, &tol, t, &mut self.state, h)
+                .map_err(adaptive_error),
             Plan::FixedStep { dt } => {
                 self.rk4
                     .advance(&mut sys, self.grid_origin, dt, t, &mut self.state, h)
@@ -517,15 +528,17 @@ impl Fish {
                 (t_end, t_k <= t_end + tol)
             };
             if end > t {
-                let segment =
-                    match plan {
-                        Plan::Adaptive(_) => step_policy::plan(&self.body.params, end - t)
-                            .map_err(|refused| ModelError::StepTooLong {
+                let segment = match plan {
+                    Plan::Adaptive(_) | Plan::LinearlyImplicit(_) => {
+                        step_policy::plan(&self.body.params, end - t).map_err(|refused| {
+                            ModelError::StepTooLong {
                                 step: end - t,
                                 limit: refused.limit,
-                            })?,
-                        fixed => fixed,
-                    };
+                            }
+                        })?
+                    }
+                    fixed => fixed,
+                };
                 self.integrate(inputs, rates, segment, t0, t, end - t)?;
             }
             if takes_instant {

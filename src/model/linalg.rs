@@ -114,6 +114,127 @@ fn cholesky_solve_fixed<S: Real, const D: usize>(m: &[S], b: &[S], x: &mut [S]) 
     true
 }
 
+/// Cholesky's factorization M = L L^T in place (the same algorithm as
+/// [`cholesky_solve_fixed`], for any size) of the d x d symmetric positive
+/// definite `m`, column-major, reading its lower triangle: L overwrites
+/// the lower triangle. False if the lengths differ or M is not positive
+/// definite (a pivot <= 0 or NaN); no allocation.
+pub(super) fn cholesky_in_place(m: &mut [f64], d: usize) -> bool {
+    if m.len() != d * d {
+        return false;
+    }
+    for j in 0..d {
+        let mut pivot = m[j * d + j];
+        for k in 0..j {
+            pivot -= m[k * d + j] * m[k * d + j];
+        }
+        if pivot.is_nan() || pivot <= 0.0 {
+            return false;
+        }
+        let l_jj = pivot.sqrt();
+        m[j * d + j] = l_jj;
+        for i in (j + 1)..d {
+            let mut v = m[j * d + i];
+            for k in 0..j {
+                v -= m[k * d + i] * m[k * d + j];
+            }
+            m[j * d + i] = v / l_jj;
+        }
+    }
+    true
+}
+
+/// Solves L L^T x = b in place of `b`, with L from [`cholesky_in_place`]
+/// (d x d, column-major): forward then back substitution. Does nothing if
+/// the lengths differ.
+pub(super) fn cholesky_solve_in_place(l: &[f64], d: usize, b: &mut [f64]) {
+    if l.len() != d * d || b.len() != d {
+        return;
+    }
+    for i in 0..d {
+        let mut v = b[i];
+        for k in 0..i {
+            v -= l[k * d + i] * b[k];
+        }
+        b[i] = v / l[i * d + i];
+    }
+    for i in (0..d).rev() {
+        let mut v = b[i];
+        for k in (i + 1)..d {
+            v -= l[i * d + k] * b[k];
+        }
+        b[i] = v / l[i * d + i];
+    }
+}
+
+/// LU factorization with partial pivoting, P A = L U, in place of the
+/// m x m matrix `a` (row-major; Golub and Van Loan, *Matrix Computations*,
+/// 4th ed., alg. 3.4.1): U in the upper triangle, the multipliers of the
+/// unit lower L below it, whole rows swapped, the row swapped with row k at
+/// step k in `piv[k]`. False if the lengths differ or a pivot is zero or
+/// not finite (A singular to working precision); no allocation.
+pub(super) fn lu_in_place(a: &mut [f64], piv: &mut [usize], m: usize) -> bool {
+    if a.len() != m * m || piv.len() != m {
+        return false;
+    }
+    for k in 0..m {
+        let mut p = k;
+        let mut best = a[k * m + k].abs();
+        for r in (k + 1)..m {
+            let v = a[r * m + k].abs();
+            if v > best {
+                best = v;
+                p = r;
+            }
+        }
+        if !(best.is_finite() && best > 0.0) {
+            return false;
+        }
+        piv[k] = p;
+        if p != k {
+            for c in 0..m {
+                a.swap(k * m + c, p * m + c);
+            }
+        }
+        let inv = 1.0 / a[k * m + k];
+        for r in (k + 1)..m {
+            let l = a[r * m + k] * inv;
+            a[r * m + k] = l;
+            for c in (k + 1)..m {
+                a[r * m + c] -= l * a[k * m + c];
+            }
+        }
+    }
+    true
+}
+
+/// Solves A x = b in place of `b` with the factors of [`lu_in_place`]: the
+/// row swaps in order, then L and U. Does nothing if the lengths differ.
+pub(super) fn lu_solve_in_place(lu: &[f64], piv: &[usize], m: usize, b: &mut [f64]) {
+    if lu.len() != m * m || piv.len() != m || b.len() != m {
+        return;
+    }
+    for (k, &p) in piv.iter().enumerate() {
+        if p < m {
+            b.swap(k, p);
+        }
+    }
+    for i in 0..m {
+        let mut v = b[i];
+        for k in 0..i {
+            v -= lu[i * m + k] * b[k];
+        }
+        b[i] = v;
+    }
+    for i in (0..m).rev() {
+        let mut v = b[i];
+        for k in (i + 1)..m {
+            v -= lu[i * m + k] * b[k];
+        }
+        b[i] = v / lu[i * m + i];
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -173,5 +294,50 @@ mod tests {
             let mut short = DVector::zeros(d - 1);
             assert!(!solve_spd(&mut m, &b, &mut short), "d = {d}");
         }
+    }
+    #[test]
+    fn the_slice_factorizations_solve_to_rounding() {
+        // Cholesky of SPD matrices and LU with partial pivoting of general
+        // ones, d = 1 to 12: residuals of a backward-stable solve, a few
+        // eps |A| |x| (1e-13 leaves a margin of about 40, as above; the
+        // general matrices A + d I are diagonally dominant on average,
+        // cond well below 1e2).
+        let mut rng = Rng(0x0bad_5eed_1234_5678);
+        for d in 1..=12 {
+            let m = spd(d, &mut rng);
+            let b = DVector::from_fn(d, |_, _| rng.next());
+            let mut l = m.as_slice().to_vec();
+            assert!(cholesky_in_place(&mut l, d), "d = {d}");
+            let mut x = b.as_slice().to_vec();
+            cholesky_solve_in_place(&l, d, &mut x);
+            let x = DVector::from_vec(x);
+            assert!(
+                (&m * &x - &b).norm() <= 1e-13 * m.norm() * x.norm(),
+                "d = {d}"
+            );
+
+            let a = DMatrix::from_fn(d, d, |_, _| rng.next()) + DMatrix::identity(d, d);
+            // Row-major for the LU.
+            let mut lu: Vec<f64> = (0..d * d).map(|k| a[(k / d, k % d)]).collect();
+            let mut piv = vec![0; d];
+            assert!(lu_in_place(&mut lu, &mut piv, d), "d = {d}");
+            let mut x = b.as_slice().to_vec();
+            lu_solve_in_place(&lu, &piv, d, &mut x);
+            let x = DVector::from_vec(x);
+            assert!(
+                (&a * &x - &b).norm() <= 1e-13 * a.norm() * x.norm(),
+                "d = {d}"
+            );
+        }
+        // Refusals: not positive definite, singular, NaN, wrong lengths.
+        let mut m = vec![1.0, 0.0, 0.0, -1.0];
+        assert!(!cholesky_in_place(&mut m, 2));
+        let mut m = vec![1.0, 2.0, 2.0, 4.0];
+        let mut piv = vec![0; 2];
+        assert!(!lu_in_place(&mut m, &mut piv, 2));
+        let mut m = vec![f64::NAN, 0.0, 0.0, 1.0];
+        assert!(!lu_in_place(&mut m, &mut piv, 2));
+        assert!(!cholesky_in_place(&mut [1.0; 3], 2));
+        assert!(!lu_in_place(&mut [1.0; 4], &mut [0; 1], 2));
     }
 }

@@ -103,6 +103,14 @@ pub struct Params {
     /// eigenvalue was -185 1/s; at 15 ms the new servo made 27 % of the
     /// attempted steps rejections.)
     pub max_step: f64,
+    /// With `tolerance` > 0: integrate with the linearly implicit
+    /// Rosenbrock-W method ROS34PW2 (src/model/rosenbrock.rs), whose
+    /// approximate Jacobian holds the servo torques' partial derivatives
+    /// (the friction band's stiffness, src/model/implicit.rs), instead of
+    /// Dormand-Prince 5(4). It is stable in the friction band at any step,
+    /// so `max_step` (which it also obeys) need not stay below DOPRI5's
+    /// 3.1 ms limit. Unused when `tolerance` = 0. Default false.
+    pub implicit_servos: bool,
 }
 
 impl Params {
@@ -135,6 +143,7 @@ impl Params {
         internal_step: 0.001,
         tolerance: 0.0,
         max_step: 0.003,
+        implicit_servos: false,
     };
 }
 

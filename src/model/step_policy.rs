@@ -76,6 +76,9 @@ pub enum Plan {
     /// The adaptive Dormand-Prince 5(4) integrator with these tolerances
     /// and this budget of attempted steps.
     Adaptive(Tolerances),
+    /// The adaptive linearly implicit Rosenbrock-W integrator
+    /// (`implicit_servos`) with these tolerances and this budget.
+    LinearlyImplicit(Tolerances),
 }
 
 /// An advance too long for one call; the longest one allowed \[s\].
@@ -98,12 +101,17 @@ pub fn plan(params: &Params, h: f64) -> Result<Plan, TooLong> {
                 limit: adaptive_step_limit(max_step),
             });
         };
-        Ok(Plan::Adaptive(Tolerances {
+        let tol = Tolerances {
             rtol,
             atol: rtol * ABSOLUTE_TOLERANCE_SCALE,
             h_max: max_step,
             max_steps,
-        }))
+        };
+        Ok(if params.implicit_servos {
+            Plan::LinearlyImplicit(tol)
+        } else {
+            Plan::Adaptive(tol)
+        })
     } else {
         let dt = params.internal_step;
         let steps = h / dt;

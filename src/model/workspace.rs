@@ -58,6 +58,10 @@ pub(super) struct Workspace<S = f64> {
     /// The last wave fit: phase phi and wave (c1, c2, A, k), bit patterns,
     /// whose references are in `wave_refs`.
     pub(super) wave_key: Option<[u64; 5]>,
+    /// The Cholesky factor of M (d x d) and one column of M^-1, scratch of
+    /// the linearly implicit integrator's Jacobian (`implicit.rs`).
+    pub(super) implicit_factor: Vec<f64>,
+    pub(super) implicit_column: Vec<f64>,
 }
 
 /// What `assemble` computes on the way that the outputs report: kept in the
@@ -124,6 +128,8 @@ impl<S: Real> Workspace<S> {
             recorded: Recorded::default(),
             evaluations: 0,
             wave_key: None,
+            implicit_factor: vec![0.0; dof * dof],
+            implicit_column: vec![0.0; dof],
         }
     }
 }
