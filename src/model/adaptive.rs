@@ -39,6 +39,7 @@
 //! save with the state.
 
 use super::integrator::{OdeSystem, advance_atomically};
+use super::step_control::{self, EmbeddedMethod, StepCounts};
 
 /// A step that would end within this fraction of itself before the end is
 /// stretched onto the end, so no sliver step follows (Hairer's DOPRI5 code
@@ -108,11 +109,6 @@ mod tableau {
     ];
 }
 
-/// Controller constants (HNW eq. II.4.13).
-const SAFETY: f64 = 0.9;
-const FAC_MIN: f64 = 0.2;
-const FAC_MAX: f64 = 5.0;
-
 /// Dormand-Prince 5(4) with its scratch allocated once (no allocation per
 /// step as long as the state length stays [`Dopri5::dim`]).
 #[derive(Debug, Clone)]
@@ -123,8 +119,7 @@ pub struct Dopri5 {
     /// The state at the start of [`Dopri5::advance`], restored on error.
     start: Vec<f64>,
     /// Accepted and rejected steps since creation (for studies and tests).
-    accepted: u64,
-    rejected: u64,
+    counts: StepCounts,
 }
 
 /// The tolerances and limits of one [`Dopri5::advance`].
@@ -147,8 +142,7 @@ impl Dopri5 {
             k: std::array::from_fn(|_| vec![0.0; n]),
             tmp: vec![0.0; n],
             start: vec![0.0; n],
-            accepted: 0,
-            rejected: 0,
+            counts: StepCounts::default(),
         }
     }
 
@@ -159,7 +153,7 @@ impl Dopri5 {
 
     /// Accepted and rejected steps so far.
     pub fn counts(&self) -> (u64, u64) {
-        (self.accepted, self.rejected)
+        (self.counts.accepted, self.counts.rejected)
     }
 
     fn ensure_dim(&mut self, n: usize) {
@@ -189,77 +183,22 @@ impl Dopri5 {
         self.ensure_dim(y.len());
         let mut start = std::mem::take(&mut self.start);
         let result = advance_atomically(&mut start, t, y, h, |t_end, y| {
-            self.advance_steps(sys, tol, t, t_end, y)
+            step_control::drive(self, sys, tol, t, t_end, y)
         });
         self.start = start;
         result
     }
+}
 
-    fn advance_steps<S: OdeSystem>(
-        &mut self,
-        sys: &mut S,
-        tol: &Tolerances,
-        t: f64,
-        t_end: f64,
-        y: &mut [f64],
-    ) -> Result<(), AdaptiveError<S::Error>> {
-        if !(t.is_finite() && t_end.is_finite()) {
-            return Err(AdaptiveError::StepSizeTooSmall { t, h: t_end - t });
-        }
-        let h_max = if tol.h_max.is_finite() && tol.h_max > 0.0 {
-            tol.h_max
-        } else {
-            t_end - t
-        };
-        let mut h = h_max;
-        let mut t_cur = t;
-        sys.derivative(t_cur, y, &mut self.k[0])
-            .map_err(AdaptiveError::System)?;
-        let mut just_rejected = false;
-        for _ in 0..tol.max_steps {
-            let remaining = t_end - t_cur;
-            // The last step lands on t_end exactly; one that would stop
-            // just short of it is stretched onto it.
-            let last = h * (1.0 + LANDING_SNAP) >= remaining;
-            let h_try = if last { remaining } else { h };
-            let t_next = if last { t_end } else { t_cur + h_try };
-            // (NaN counts as too small: only a positive h moves time.)
-            if h_try.is_nan() || h_try <= 0.0 || t_next == t_cur {
-                return Err(AdaptiveError::StepSizeTooSmall { t: t_cur, h: h_try });
-            }
-            let err = self.try_step(sys, tol, t_cur, t_next, y, h_try)?;
-            if err <= 1.0 {
-                // Accept: y <- tmp; k_7 = f(t_next, y_new) is the next k_1.
-                self.accepted += 1;
-                y.copy_from_slice(&self.tmp);
-                self.k.swap(0, 6);
-                t_cur = t_next;
-                let fac = if err == 0.0 {
-                    FAC_MAX
-                } else {
-                    (SAFETY * err.powf(-0.2)).clamp(FAC_MIN, FAC_MAX)
-                };
-                let fac = if just_rejected { fac.min(1.0) } else { fac };
-                just_rejected = false;
-                if last {
-                    return Ok(());
-                }
-                h = (h_try * fac).min(h_max);
-            } else {
-                self.rejected += 1;
-                just_rejected = true;
-                let fac = if err.is_finite() {
-                    (SAFETY * err.powf(-0.2)).clamp(FAC_MIN, 1.0)
-                } else {
-                    FAC_MIN
-                };
-                h = h_try * fac;
-            }
-        }
-        Err(AdaptiveError::TooManySteps {
-            t: t_cur,
-            attempts: tol.max_steps,
-        })
+/// DOPRI5 under the shared step control: k_1 = f(t, y) once per call, then
+/// first same as last.
+impl<S: OdeSystem> EmbeddedMethod<S> for Dopri5 {
+    /// The error estimate is O(h^5).
+    const EXPONENT: f64 = -0.2;
+
+    fn begin(&mut self, sys: &mut S, t: f64, y: &[f64]) -> Result<(), AdaptiveError<S::Error>> {
+        sys.derivative(t, y, &mut self.k[0])
+            .map_err(AdaptiveError::System)
     }
 
     /// One attempted step from (t, y) to `t_next` = t + h with k_1 = f(t, y)
@@ -267,7 +206,7 @@ impl Dopri5 {
     /// scaled error norm (infinite if a stage or the result is not finite).
     /// The stages with c = 1 are evaluated at `t_next` itself, so the last
     /// stage of a call is at exactly the call's end time.
-    fn try_step<S: OdeSystem>(
+    fn attempt(
         &mut self,
         sys: &mut S,
         tol: &Tolerances,
@@ -315,6 +254,16 @@ impl Dopri5 {
         } else {
             f64::INFINITY
         })
+    }
+
+    /// y <- the fifth-order result; k_7 = f(t_next, y_new) is the next k_1.
+    fn accept(&mut self, y: &mut [f64]) {
+        y.copy_from_slice(&self.tmp);
+        self.k.swap(0, 6);
+    }
+
+    fn counts_mut(&mut self) -> &mut StepCounts {
+        &mut self.counts
     }
 }
 

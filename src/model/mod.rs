@@ -28,6 +28,7 @@ pub mod real;
 mod record;
 pub mod rosenbrock;
 pub mod servo;
+pub mod step_control;
 pub mod step_policy;
 pub mod tail;
 #[cfg(test)]

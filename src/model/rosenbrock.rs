@@ -55,13 +55,14 @@
 //! at most 1, the next step h (0.9 / ||err||)^(1/3) (1/3: err is O(h^3),
 //! the local error of the order-2 solution), limited to factors 0.2 to 5
 //! (not above 1 right after a rejection), the last step landing exactly on
-//! t + h ([`LANDING_SNAP`]), each call starting afresh at the largest step:
+//! t + h ([`LANDING_SNAP`](super::adaptive::LANDING_SNAP)), each call starting afresh at the largest step:
 //! no memory between calls, so nothing but the state and the time needs to
 //! be saved with an FMU state.
 
-use super::adaptive::{AdaptiveError, LANDING_SNAP, Tolerances};
+use super::adaptive::{AdaptiveError, Tolerances};
 use super::integrator::{OdeSystem, advance_atomically};
 use super::linalg::{lu_in_place, lu_solve_in_place};
+use super::step_control::{self, EmbeddedMethod, StepCounts};
 
 /// A system that provides an approximation A of its Jacobian df/dy whose
 /// non-zero entries lie in a few columns.
@@ -127,13 +128,6 @@ mod tableau {
     }
 }
 
-/// Controller constants (as DOPRI5's, with the exponent of an O(h^3)
-/// error estimate).
-const SAFETY: f64 = 0.9;
-const FAC_MIN: f64 = 0.2;
-const FAC_MAX: f64 = 5.0;
-const EXPONENT: f64 = -1.0 / 3.0;
-
 /// ROS34PW2 with its scratch allocated once (no allocation per step as
 /// long as the state length and the number of Jacobian columns stay).
 #[derive(Debug, Clone)]
@@ -155,8 +149,10 @@ pub struct RosenbrockW {
     xc: Vec<f64>,
     /// The state at the start of [`RosenbrockW::advance`], restored on error.
     start: Vec<f64>,
-    accepted: u64,
-    rejected: u64,
+    /// f(t_n, y_n) and A are due at the start of the next attempt (after
+    /// an accepted step, or at the start of a call).
+    fresh: bool,
+    counts: StepCounts,
 }
 
 impl RosenbrockW {
@@ -173,8 +169,8 @@ impl RosenbrockW {
             piv: vec![0; m],
             xc: vec![0.0; m],
             start: vec![0.0; n],
-            accepted: 0,
-            rejected: 0,
+            fresh: true,
+            counts: StepCounts::default(),
         }
     }
 
@@ -185,14 +181,14 @@ impl RosenbrockW {
 
     /// Accepted and rejected steps so far.
     pub fn counts(&self) -> (u64, u64) {
-        (self.accepted, self.rejected)
+        (self.counts.accepted, self.counts.rejected)
     }
 
     fn ensure_dim(&mut self, n: usize, m: usize) {
         if self.dim() != n || self.cols.len() != m {
-            let counts = self.counts();
+            let counts = self.counts;
             *self = Self::new(n, m);
-            (self.accepted, self.rejected) = counts;
+            self.counts = counts;
         }
     }
 
@@ -212,85 +208,28 @@ impl RosenbrockW {
         self.ensure_dim(y.len(), sys.jacobian_columns());
         let mut start = std::mem::take(&mut self.start);
         let result = advance_atomically(&mut start, t, y, h, |t_end, y| {
-            self.advance_steps(sys, tol, t, t_end, y)
+            step_control::drive(self, sys, tol, t, t_end, y)
         });
         self.start = start;
         result
     }
+}
 
-    fn advance_steps<S: ColumnJacobian>(
-        &mut self,
-        sys: &mut S,
-        tol: &Tolerances,
-        t: f64,
-        t_end: f64,
-        y: &mut [f64],
-    ) -> Result<(), AdaptiveError<S::Error>> {
-        if !(t.is_finite() && t_end.is_finite()) {
-            return Err(AdaptiveError::StepSizeTooSmall { t, h: t_end - t });
-        }
-        let h_max = if tol.h_max.is_finite() && tol.h_max > 0.0 {
-            tol.h_max
-        } else {
-            t_end - t
-        };
-        let mut h = h_max;
-        let mut t_cur = t;
-        let mut fresh = true;
-        let mut just_rejected = false;
-        for _ in 0..tol.max_steps {
-            if fresh {
-                sys.derivative(t_cur, y, &mut self.f0)
-                    .map_err(AdaptiveError::System)?;
-                sys.approximate_jacobian(t_cur, y, &mut self.f0, &mut self.cols, &mut self.a)
-                    .map_err(AdaptiveError::System)?;
-                fresh = false;
-            }
-            let remaining = t_end - t_cur;
-            let last = h * (1.0 + LANDING_SNAP) >= remaining;
-            let h_try = if last { remaining } else { h };
-            let t_next = if last { t_end } else { t_cur + h_try };
-            if h_try.is_nan() || h_try <= 0.0 || t_next == t_cur {
-                return Err(AdaptiveError::StepSizeTooSmall { t: t_cur, h: h_try });
-            }
-            let err = self.try_step(sys, tol, t_cur, t_next, y, h_try)?;
-            if err <= 1.0 {
-                self.accepted += 1;
-                y.copy_from_slice(&self.tmp);
-                t_cur = t_next;
-                fresh = true;
-                let fac = if err == 0.0 {
-                    FAC_MAX
-                } else {
-                    (SAFETY * err.powf(EXPONENT)).clamp(FAC_MIN, FAC_MAX)
-                };
-                let fac = if just_rejected { fac.min(1.0) } else { fac };
-                just_rejected = false;
-                if last {
-                    return Ok(());
-                }
-                h = (h_try * fac).min(h_max);
-            } else {
-                self.rejected += 1;
-                just_rejected = true;
-                let fac = if err.is_finite() {
-                    (SAFETY * err.powf(EXPONENT)).clamp(FAC_MIN, 1.0)
-                } else {
-                    FAC_MIN
-                };
-                h = h_try * fac;
-            }
-        }
-        Err(AdaptiveError::TooManySteps {
-            t: t_cur,
-            attempts: tol.max_steps,
-        })
+/// ROS34PW2 under the shared step control: f(t_n, y_n) and A once per
+/// step, shared by its attempts.
+impl<S: ColumnJacobian> EmbeddedMethod<S> for RosenbrockW {
+    /// The error estimate is O(h^3).
+    const EXPONENT: f64 = -1.0 / 3.0;
+
+    fn begin(&mut self, _sys: &mut S, _t: f64, _y: &[f64]) -> Result<(), AdaptiveError<S::Error>> {
+        self.fresh = true;
+        Ok(())
     }
 
-    /// One attempted step from (t, y) to `t_next` = t + h with f(t, y) in
-    /// `f0` and A in `cols`/`a`: the order-3 result in `tmp`; returns the
+    /// One attempted step from (t, y) to `t_next` = t + h (f(t, y) into
+    /// `f0` and A into `cols`/`a` first, when they are due): the order-3 result in `tmp`; returns the
     /// scaled error norm (infinite if a stage is not finite or W singular).
-    fn try_step<S: ColumnJacobian>(
+    fn attempt(
         &mut self,
         sys: &mut S,
         tol: &Tolerances,
@@ -299,6 +238,13 @@ impl RosenbrockW {
         y: &[f64],
         h: f64,
     ) -> Result<f64, AdaptiveError<S::Error>> {
+        if self.fresh {
+            sys.derivative(t, y, &mut self.f0)
+                .map_err(AdaptiveError::System)?;
+            sys.approximate_jacobian(t, y, &mut self.f0, &mut self.cols, &mut self.a)
+                .map_err(AdaptiveError::System)?;
+            self.fresh = false;
+        }
         use tableau::*;
         let n = y.len();
         let m = self.cols.len();
@@ -391,6 +337,16 @@ impl RosenbrockW {
         } else {
             f64::INFINITY
         })
+    }
+
+    /// y <- the order-3 result; f and A are due at the new state.
+    fn accept(&mut self, y: &mut [f64]) {
+        y.copy_from_slice(&self.tmp);
+        self.fresh = true;
+    }
+
+    fn counts_mut(&mut self) -> &mut StepCounts {
+        &mut self.counts
     }
 }
 

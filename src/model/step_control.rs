@@ -1,0 +1,132 @@
+//! The step-size control both adaptive integrators share: Dormand-Prince
+//! 5(4) ([`Dopri5`](super::adaptive::Dopri5)) and the linearly implicit
+//! ROS34PW2 ([`RosenbrockW`](super::rosenbrock::RosenbrockW)).
+//!
+//! A step of size h from t is attempted by the method, which returns the
+//! scaled norm ||err|| of its embedded error estimate (HNW eq. II.4.11). It
+//! is accepted when ||err|| <= 1, and the next step is
+//!
+//! ```text
+//! h_new = h min(fac_max, max(fac_min, 0.9 ||err||^(-1/(q+1))))
+//! ```
+//!
+//! with q + 1 the order of the error estimate's leading term (5 for
+//! DOPRI5, 3 for ROS34PW2), fac_min = 0.2, fac_max = 5, no growth right
+//! after a rejection, and h never above `h_max` (Hairer, Norsett and
+//! Wanner, *Solving Ordinary Differential Equations I*, 2nd ed., eq.
+//! II.4.13). A rejected step shrinks by the same factor, capped at 1 (by
+//! fac_min when the norm is not finite). The last step lands exactly on
+//! the call's end; one that would end within
+//! [`LANDING_SNAP`] of it is stretched onto
+//! it. At most `max_steps` steps are attempted.
+
+use super::adaptive::{AdaptiveError, LANDING_SNAP, Tolerances};
+use super::integrator::OdeSystem;
+
+/// Controller constants (HNW eq. II.4.13).
+const SAFETY: f64 = 0.9;
+const FAC_MIN: f64 = 0.2;
+const FAC_MAX: f64 = 5.0;
+
+/// Accepted and rejected steps of an adaptive integrator.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct StepCounts {
+    /// Steps accepted.
+    pub accepted: u64,
+    /// Steps rejected.
+    pub rejected: u64,
+}
+
+/// What a method with an embedded error estimate gives [`drive`].
+pub(super) trait EmbeddedMethod<S: OdeSystem> {
+    /// The exponent -1/(q+1) of the error norm in the step factor.
+    const EXPONENT: f64;
+
+    /// Prepares the first step from (`t`, `y`).
+    fn begin(&mut self, sys: &mut S, t: f64, y: &[f64]) -> Result<(), AdaptiveError<S::Error>>;
+
+    /// Attempts the step from (`t`, `y`) to `t_next` = `t` + `h` and
+    /// returns the scaled error norm (infinite when a stage or the result
+    /// is not finite).
+    fn attempt(
+        &mut self,
+        sys: &mut S,
+        tol: &Tolerances,
+        t: f64,
+        t_next: f64,
+        y: &[f64],
+        h: f64,
+    ) -> Result<f64, AdaptiveError<S::Error>>;
+
+    /// Takes the step last attempted: `y` becomes its result.
+    fn accept(&mut self, y: &mut [f64]);
+
+    /// The method's step counts.
+    fn counts_mut(&mut self) -> &mut StepCounts;
+}
+
+/// Integrates from `t` to exactly `t_end` with `method`'s steps under the
+/// control of the module documentation, updating `y`.
+pub(super) fn drive<S: OdeSystem, M: EmbeddedMethod<S>>(
+    method: &mut M,
+    sys: &mut S,
+    tol: &Tolerances,
+    t: f64,
+    t_end: f64,
+    y: &mut [f64],
+) -> Result<(), AdaptiveError<S::Error>> {
+    if !(t.is_finite() && t_end.is_finite()) {
+        return Err(AdaptiveError::StepSizeTooSmall { t, h: t_end - t });
+    }
+    let h_max = if tol.h_max.is_finite() && tol.h_max > 0.0 {
+        tol.h_max
+    } else {
+        t_end - t
+    };
+    let mut h = h_max;
+    let mut t_cur = t;
+    method.begin(sys, t_cur, y)?;
+    let mut just_rejected = false;
+    for _ in 0..tol.max_steps {
+        let remaining = t_end - t_cur;
+        // The last step lands on t_end exactly; one that would stop just
+        // short of it is stretched onto it.
+        let last = h * (1.0 + LANDING_SNAP) >= remaining;
+        let h_try = if last { remaining } else { h };
+        let t_next = if last { t_end } else { t_cur + h_try };
+        // (NaN counts as too small: only a positive h moves time.)
+        if h_try.is_nan() || h_try <= 0.0 || t_next == t_cur {
+            return Err(AdaptiveError::StepSizeTooSmall { t: t_cur, h: h_try });
+        }
+        let err = method.attempt(sys, tol, t_cur, t_next, y, h_try)?;
+        if err <= 1.0 {
+            method.counts_mut().accepted += 1;
+            method.accept(y);
+            t_cur = t_next;
+            let fac = if err == 0.0 {
+                FAC_MAX
+            } else {
+                (SAFETY * err.powf(M::EXPONENT)).clamp(FAC_MIN, FAC_MAX)
+            };
+            let fac = if just_rejected { fac.min(1.0) } else { fac };
+            just_rejected = false;
+            if last {
+                return Ok(());
+            }
+            h = (h_try * fac).min(h_max);
+        } else {
+            method.counts_mut().rejected += 1;
+            just_rejected = true;
+            let fac = if err.is_finite() {
+                (SAFETY * err.powf(M::EXPONENT)).clamp(FAC_MIN, 1.0)
+            } else {
+                FAC_MIN
+            };
+            h = h_try * fac;
+        }
+    }
+    Err(AdaptiveError::TooManySteps {
+        t: t_cur,
+        attempts: tol.max_steps,
+    })
+}
