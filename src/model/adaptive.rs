@@ -40,34 +40,7 @@
 
 use super::integrator::{OdeSystem, advance_atomically};
 use super::step_control::{self, EmbeddedMethod, StepCounts};
-
-/// A step that would end within this fraction of itself before the end is
-/// stretched onto the end, so no sliver step follows (Hairer's DOPRI5 code
-/// takes the last step when x + 1.01 h passes the end: the same rule).
-pub const LANDING_SNAP: f64 = 0.01;
-
-/// Why [`Dopri5::advance`] gave up.
-#[derive(Debug, Clone, PartialEq)]
-pub enum AdaptiveError<E> {
-    /// The system's derivative failed.
-    System(E),
-    /// The step size fell below what the time's precision can resolve at
-    /// time `t` with step `h` (or a time was not finite).
-    StepSizeTooSmall {
-        /// Time of the failed step \[s\].
-        t: f64,
-        /// The step size reached \[s\].
-        h: f64,
-    },
-    /// The call's budget of attempted steps ran out at time `t`: the
-    /// problem needs far smaller steps than `h_max` at this tolerance.
-    TooManySteps {
-        /// Time reached \[s\].
-        t: f64,
-        /// Steps attempted.
-        attempts: u64,
-    },
-}
+pub use super::step_control::{AdaptiveError, LANDING_SNAP, Tolerances};
 
 /// Butcher tableau of DOPRI5 (HNW Table II.5.2).
 mod tableau {
@@ -120,19 +93,6 @@ pub struct Dopri5 {
     start: Vec<f64>,
     /// Accepted and rejected steps since creation (for studies and tests).
     counts: StepCounts,
-}
-
-/// The tolerances and limits of one [`Dopri5::advance`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Tolerances {
-    /// Relative tolerance rtol.
-    pub rtol: f64,
-    /// Absolute tolerance atol (in the state's own units).
-    pub atol: f64,
-    /// The largest step taken \[s\].
-    pub h_max: f64,
-    /// The most attempted steps one call may take.
-    pub max_steps: u64,
 }
 
 impl Dopri5 {

@@ -55,14 +55,13 @@
 //! at most 1, the next step h (0.9 / ||err||)^(1/3) (1/3: err is O(h^3),
 //! the local error of the order-2 solution), limited to factors 0.2 to 5
 //! (not above 1 right after a rejection), the last step landing exactly on
-//! t + h ([`LANDING_SNAP`](super::adaptive::LANDING_SNAP)), each call starting afresh at the largest step:
+//! t + h ([`LANDING_SNAP`](super::step_control::LANDING_SNAP)), each call starting afresh at the largest step:
 //! no memory between calls, so nothing but the state and the time needs to
 //! be saved with an FMU state.
 
-use super::adaptive::{AdaptiveError, Tolerances};
 use super::integrator::{OdeSystem, advance_atomically};
 use super::linalg::{lu_in_place, lu_solve_in_place};
-use super::step_control::{self, EmbeddedMethod, StepCounts};
+use super::step_control::{self, AdaptiveError, EmbeddedMethod, StepCounts, Tolerances};
 
 /// A system that provides an approximation A of its Jacobian df/dy whose
 /// non-zero entries lie in a few columns.
