@@ -252,3 +252,47 @@ def test_adaptive_integrator_agrees_with_rk4_and_restores_bit_identically(md, un
     other.freeFMUstate(restored)
     for s in (rk4, dp, other):
         s.freeInstance()
+
+
+def test_the_linearly_implicit_integrator_is_selected_and_within_its_measured_errors(
+        md, unzipped, vr):
+    # implicit_servos = true with tolerance > 0 selects ROS34PW2; with
+    # max_step 10 ms and tolerance 1e-2 (its loose end) the step study
+    # measured, at the defaults over 4 s against a 0.1 ms reference, at
+    # most 8.1e-5 m in position, 2.7e-4 rad in the joint angles and 4.9 % of
+    # the rms thrust (BENCHMARKS.md section 5, "Issue 15"); RK4 at 1 ms is
+    # within 5.1e-9 m and 2.1e-7 rad of that reference. Asserted after 2 s,
+    # with a margin of 3: 2.4e-4 m, 8.1e-4 rad, and 15 % of the rms thrust,
+    # about 0.067 N (see the test above), i.e. 1e-2 N.
+    rk4 = new_slave(md, unzipped, "rk4")
+    start(rk4)
+    a = run(rk4, vr, 2.0)
+    row = new_slave(md, unzipped, "ros34pw2")
+    row.setupExperiment(startTime=0.0)
+    row.setReal([vr["tolerance"], vr["max_step"]], [1e-2, 0.01])
+    row.setBoolean([vr["implicit_servos"]], [True])
+    row.enterInitializationMode()
+    row.exitInitializationMode()
+    b = run(row, vr, 2.0)
+    dp = new_slave(md, unzipped, "dopri5")
+    dp.setupExperiment(startTime=0.0)
+    dp.setReal([vr["tolerance"], vr["max_step"]], [1e-2, 0.01])
+    dp.enterInitializationMode()
+    dp.exitInitializationMode()
+    c = run(dp, vr, 2.0)
+    for name, x, y, tol in zip(["x", "y", "theta1", "theta2", "thrust"],
+                               [a[0], a[1], a[5], a[6], a[4]],
+                               [b[0], b[1], b[5], b[6], b[4]],
+                               [2.4e-4, 2.4e-4, 8.1e-4, 8.1e-4, 1e-2]):
+        assert abs(x - y) < tol, (name, x, y)
+    # A third integrator: not RK4's results, nor DOPRI5's at the same
+    # settings.
+    assert b != a and b != c
+    # Nothing carried between calls: its FMU state continues bit for bit.
+    state = row.getFMUstate()
+    first = run(row, vr, 0.5, t=2.0)
+    row.setFMUstate(state)
+    assert run(row, vr, 0.5, t=2.0) == first
+    row.freeFMUstate(state)
+    for s in (rk4, row, dp):
+        s.freeInstance()
