@@ -172,7 +172,9 @@ pub(super) fn cholesky_solve_in_place(l: &[f64], d: usize, b: &mut [f64]) {
 /// 4th ed., alg. 3.4.1): U in the upper triangle, the multipliers of the
 /// unit lower L below it, whole rows swapped, the row swapped with row k at
 /// step k in `piv[k]`. False if the lengths differ or a pivot is zero or
-/// not finite (A singular to working precision); no allocation.
+/// not finite (A singular to working precision); no allocation (nalgebra's
+/// `LU::new` allocates the permutation of a dynamically sized matrix at
+/// every factorization, once per step of the integrator).
 pub(super) fn lu_in_place(a: &mut [f64], piv: &mut [usize], m: usize) -> bool {
     if a.len() != m * m || piv.len() != m {
         return false;
