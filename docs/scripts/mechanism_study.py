@@ -65,7 +65,7 @@ def main():
     args = ap.parse_args()
     variants = [(n, v) for n, v in VARIANTS
                 if not args.only or any(n.startswith(p) for p in args.only)]
-    # As `python -m fishtools.sweep --integrator-tolerance 1e-6` measures.
+    # As `python -m fishtools.sweep --integrator dopri5` (rtol 1e-6) measures.
     settings = sweep.Settings(integrator_tolerance=1e-6)
     points = [p for _, v in variants for p in sweep.grid(TBF, [0.74], [6.0], v)]
     rows = sweep.sweep(points, args.fmu, settings)

@@ -185,6 +185,15 @@ class FishFMU:
         """The Real variables ``names`` now, as a float array."""
         return np.asarray(self.slave.getReal([self.vr(n) for n in names]), dtype=float)
 
+    def reader(self, names: list[str]):
+        """A function of no arguments that returns the Real variables
+        ``names`` now, as a list: :meth:`get` with the value references
+        looked up once, for loops that read the same outputs at every
+        step."""
+        vrs = [self.vr(n) for n in names]
+        get_real = self.slave.getReal
+        return lambda: get_real(vrs)
+
     def step(self, h: float) -> float:
         """One communication step of ``h`` seconds; returns the new time."""
         self.slave.doStep(currentCommunicationPoint=self.time, communicationStepSize=h)

@@ -3,7 +3,8 @@
 
 ``python -m fishtools.sweep [--fmu PATH] [--tbf START STOP STEP]
 [--wavelength M ...] [--servo-voltage V ...] [--set NAME=VALUE ...] [--workers N]
-[--scheduler ADDRESS] [--out DIR] [--integrator-tolerance 1e-6]``
+[--scheduler ADDRESS] [--out DIR] [--integrator ros34pw2|rk4|dopri5]
+[--integrator-tolerance TOL]``
 
 Each grid point is one run of fish.fmu from rest. The run goes on window
 by window, each window a whole number of tail-beat cycles (about 2 s); the
@@ -13,6 +14,14 @@ run stops when the speed has settled: the change between windows, and the
 change still to come estimated from the geometric decay of those changes
 (Aitken), are below ``rtol`` of the speed (or ``atol``), or at ``t_max``
 (then the row says ``converged = 0``).
+
+The command line runs fish.fmu with its linearly implicit integrator
+ROS34PW2 at rtol 3e-4 and 10 ms steps at most (``--integrator ros34pw2``,
+the default; :data:`INTEGRATORS`): on the default grid every speed is
+within 0.01 cm/s of the FMU's default RK4 at 1 ms (``--integrator rk4``),
+every run stops at the same window, and the sweep takes about 0.45 of the
+time. The library's :class:`Settings` keep the FMU's default integrator
+unless told otherwise.
 
 Work is split into chunks; each chunk opens one FMU2Slave and resets it
 between its runs (the pattern of fmpy's parameter_variation example). By
@@ -79,9 +88,43 @@ class Settings:
     max_sample: float = 0.05  #: longest communication step [s]
     min_samples: int = 20  #: fewest communication steps per cycle
     #: The FMU's parameter ``tolerance``: 0 keeps its default (RK4 at 1 ms);
-    #: 1e-6 selects the adaptive integrator: the default sweep 2.5x faster,
-    #: speeds within 2.5e-4 of RK4's (BENCHMARKS.md, section 5).
+    #: > 0 selects an adaptive integrator with this relative tolerance
+    #: (DOPRI5, or ROS34PW2 with ``implicit_servos``).
     integrator_tolerance: float = 0.0
+    #: The FMU's parameter ``implicit_servos`` (with ``integrator_tolerance``
+    #: > 0): the linearly implicit ROS34PW2 instead of DOPRI5.
+    implicit_servos: bool = False
+    #: The FMU's parameter ``max_step`` [s] of the adaptive integrators; 0
+    #: keeps the FMU's default (3 ms, DOPRI5's stability limit in the servos'
+    #: friction band; ROS34PW2 is stable at any step).
+    max_step: float = 0.0
+
+    def fmu_values(self) -> dict:
+        """The FMU parameters that select the integrator, by name (empty
+        for the FMU's default, RK4 at ``internal_step``)."""
+        if self.integrator_tolerance <= 0.0:
+            return {}
+        values = {"tolerance": self.integrator_tolerance}
+        if self.implicit_servos:
+            values["implicit_servos"] = True
+        if self.max_step > 0.0:
+            values["max_step"] = self.max_step
+        return values
+
+
+#: The integrators the command line offers (``--integrator``), as
+#: :class:`Settings` fields. The CLI's default is ``ros34pw2``: on the
+#: default grid its speeds are within 0.01 cm/s of RK4's at 1 ms in every
+#: row, the peaks within 0.004 cm/s, each run stopping at the same window,
+#: at about 0.45 of RK4's time (BENCHMARKS.md, section 5, "The sweep").
+#: ``rk4`` is the FMU's default integrator (RK4 at 1 ms, the reference),
+#: ``dopri5`` the explicit adaptive one at 1e-6.
+INTEGRATORS = {
+    "ros34pw2": {"integrator_tolerance": 3e-4, "implicit_servos": True, "max_step": 0.01},
+    "rk4": {"integrator_tolerance": 0.0},
+    "dopri5": {"integrator_tolerance": 1e-6},
+}
+DEFAULT_INTEGRATOR = "ros34pw2"
 
 
 def grid(tbfs, wavelengths, voltages=(6.0,), params: dict | None = None) -> list[Point]:
@@ -103,12 +146,12 @@ def steady_speed(fish: FishFMU, point: Point, settings: Settings = Settings()) -
     h = period / n_steps
     cycles = max(1, round(settings.window / period))
     values = {"tbf": point.tbf, "wavelength": point.wavelength,
-              "servo_voltage": point.servo_voltage, **dict(point.params)}
-    if settings.integrator_tolerance > 0.0:
-        values["tolerance"] = settings.integrator_tolerance
+              "servo_voltage": point.servo_voltage, **settings.fmu_values(),
+              **dict(point.params)}
     fish.start(values)
     names = ["x", "y", "tail_tip_lateral", "electrical_power", "tail_tip_x", "tail_tip_y",
              "shaft_power"]
+    read = fish.reader(names)
     speeds: list[float] = []
     pos = fish.get(["x", "y"])
     k = 0  # cycles done; times are k * period, never accumulated
@@ -120,7 +163,7 @@ def steady_speed(fish: FishFMU, point: Point, settings: Settings = Settings()) -
             for j in range(n_steps):
                 fish.time = t0 + j * h
                 fish.step(h)
-                x, y, tip, p, tx, ty, ps = fish.get(names)
+                x, y, tip, p, tx, ty, ps = read()
                 lateral.append(tip)
                 power.append(p)
                 shaft.append(ps)
@@ -363,9 +406,14 @@ def main(argv=None) -> int:
                         help=f"longest run [s] (default: {Settings.t_max:g})")
     parser.add_argument("--rtol", type=float, default=Settings.rtol,
                         help=f"relative tolerance of the steady speed (default: {Settings.rtol:g})")
-    parser.add_argument("--integrator-tolerance", type=float, default=0.0,
-                        help="the FMU's parameter tolerance: 0 (default) keeps its RK4, "
-                             "1e-6 the adaptive integrator (about 2.5x faster, speeds within 3e-4)")
+    parser.add_argument("--integrator", choices=list(INTEGRATORS), default=DEFAULT_INTEGRATOR,
+                        help=f"the FMU's integrator for the runs (default: {DEFAULT_INTEGRATOR} "
+                             "at rtol 3e-4, speeds within 0.01 cm/s of rk4's at about 0.45 of "
+                             "its time; rk4: the FMU's default, RK4 at 1 ms; dopri5: "
+                             "Dormand-Prince at 1e-6)")
+    parser.add_argument("--integrator-tolerance", type=float,
+                        help="the relative tolerance of an adaptive --integrator "
+                             "(default: 3e-4 for ros34pw2, 1e-6 for dopri5)")
     args = parser.parse_args(argv)
 
     try:
@@ -375,8 +423,14 @@ def main(argv=None) -> int:
         print(f"error: --set takes NAME=VALUE, got {args.set}", file=sys.stderr)
         return 2
     points = grid(frange(*args.tbf), args.wavelength, args.servo_voltage, params)
-    settings = Settings(t_max=args.t_max, rtol=args.rtol,
-                        integrator_tolerance=args.integrator_tolerance)
+    integrator = dict(INTEGRATORS[args.integrator])
+    if args.integrator_tolerance is not None:
+        if args.integrator == "rk4" or not args.integrator_tolerance > 0.0:
+            print("error: --integrator-tolerance takes a tolerance > 0 for an adaptive "
+                  "--integrator (ros34pw2 or dopri5)", file=sys.stderr)
+            return 2
+        integrator["integrator_tolerance"] = args.integrator_tolerance
+    settings = Settings(t_max=args.t_max, rtol=args.rtol, **integrator)
     try:
         fmu = resolve_fmu(args.fmu)
     except FileNotFoundError as e:
@@ -384,7 +438,8 @@ def main(argv=None) -> int:
         return 2
     where = f"the Dask cluster at {args.scheduler}" if args.scheduler else \
         f"{args.workers or os.cpu_count()} local processes"
-    print(f"{len(points)} runs on {where} ({fmu})")
+    print(f"{len(points)} runs on {where} ({fmu}), integrator {args.integrator}"
+          + (f" at rtol {settings.integrator_tolerance:g}" if settings.integrator_tolerance else ""))
     t0 = time.perf_counter()
     rows = sweep(points, fmu, settings, workers=args.workers, scheduler=args.scheduler)
     elapsed = time.perf_counter() - t0

@@ -111,20 +111,29 @@ def test_grid_helpers():
         sweep.steady_speed(None, sweep.Point(0.0, 0.74))
 
 
-def test_the_adaptive_integrator_gives_the_same_speeds(fmu_path, local_rows):
-    # integrator_tolerance = 1e-6 switches the FMU to its adaptive
-    # integrator. Against RK4 at 0.25 ms its steady speeds were off by 1.2e-6
-    # (1 Hz, 0.5 m) and 1.9e-5 (1.5 Hz, 1.1 m) at the former servo defaults (Kp 40,
-    # J_r 0.02), RK4's at 1 ms by 9.5e-8 and
-    # 3.4e-8: both far inside the sweep's own 1 % tolerance, so each run
-    # stops at the same window; asserted: the two within 1e-4.
+@pytest.mark.parametrize("integrator", ["dopri5", "ros34pw2"])
+def test_the_adaptive_integrators_give_the_same_speeds(fmu_path, local_rows, integrator):
+    # The command line's integrators against the FMU's default RK4 at 1 ms
+    # (the fixture). DOPRI5 at 1e-6: against RK4 at 0.25 ms its steady
+    # speeds were off by 1.2e-6 (1 Hz, 0.5 m) and 1.9e-5 (1.5 Hz, 1.1 m)
+    # relative at the former servo defaults (Kp 40, J_r 0.02), RK4's at 1 ms
+    # by 9.5e-8 and 3.4e-8. ROS34PW2 at 3e-4 (the CLI's default): on the
+    # default grid every speed within 0.0075 cm/s of RK4's, each run
+    # stopping at the same window (BENCHMARKS.md, section 5, "The sweep").
+    # Asserted: the same stopping window and speeds within 0.01 cm/s (the
+    # resolution of the sweep's peaks), far inside the 1 % tolerance here.
     points, rows = local_rows
     settings = sweep.Settings(rtol=SETTINGS.rtol, atol=SETTINGS.atol, t_max=SETTINGS.t_max,
-                              integrator_tolerance=1e-6)
+                              **sweep.INTEGRATORS[integrator])
     subset = [points[1], points[6]]
     adaptive = sweep.sweep(subset, fmu_path, settings, workers=0, progress=False)
     for p, a in zip(subset, adaptive):
         r = rows[points.index(p)]
         assert a["t_end"] == r["t_end"], (p, a["t_end"], r["t_end"])
-        assert abs(a["speed"] - r["speed"]) < 1e-4 * r["speed"], (p, a["speed"], r["speed"])
+        assert abs(a["speed"] - r["speed"]) < 1e-4, (p, a["speed"], r["speed"])
         assert a["speed"] != r["speed"]  # the other integrator did run
+
+
+def test_the_command_line_refuses_a_tolerance_for_rk4(capsys):
+    assert sweep.main(["--integrator", "rk4", "--integrator-tolerance", "1e-6"]) == 2
+    assert "--integrator-tolerance" in capsys.readouterr().err
