@@ -27,20 +27,33 @@
 //! [`Dopri5::advance`] integrates over one communication step \[t, t + h\]
 //! and lands exactly on t + h (the last step is shortened to reach it; a
 //! last step that would fall within [`LANDING_SNAP`] of it is stretched onto
-//! it instead of leaving a sliver). Each call starts afresh with the largest
-//! step `h_max` (or the call's length, if shorter) and carries nothing to the
-//! next call but the state: the integrator has no memory, so an FMU state
-//! (time and y) saved and restored continues bit for bit, and the same
-//! communication points give the same result. Carrying the last step size
-//! over (as integrators for a single long run do) saved 8 % of the attempted
-//! steps at 10 ms communication steps and rtol 1e-6 (195 against 180 per
-//! second at the defaults, measured with a temporary switch during the
-//! study of examples/step_study.rs, not kept): not worth a second thing to
-//! save with the state.
+//! it instead of leaving a sliver), starting afresh with the largest step
+//! `h_max` (or the call's length, if shorter). [`Dopri5::advance_from`]
+//! starts instead from the step the controller proposed at the end of the
+//! previous call, and writes back the proposal for the next
+//! ([`StepProposal`]; the rule is in [`step_control`]'s module doc): the
+//! step carried over, as integrators for a single long run do. The
+//! proposal is the caller's state, passed in and out; the integrator itself
+//! has no memory between calls, so an FMU state that holds the time, y and
+//! the proposal continues bit for bit, and the same communication points
+//! from the same proposal give the same result.
+//!
+//! Starting every call afresh at `h_max` costs rejections at 10 ms
+//! communication steps: the first step of each call is too long for the
+//! error the previous call's steps had found. Carrying the proposal over
+//! (the fish does, `Fish`'s advance) roughly halved the rejected steps and
+//! cut the evaluations per simulated second by 5 to 22 % at the step
+//! study's settings with comparable errors (examples/step_study.rs: DOPRI5
+//! at `max_step` 10 ms and rtol 1e-5, 254 steps per second of which 111
+//! rejected and 2 193 evaluations afresh, 262 (26 rejected) and 1 731
+//! carried; ROS34PW2 at rtol 1e-4 and 1 Hz, 420 (155) and 2 143 afresh,
+//! 418 (62) and 1 862 carried). (An earlier measurement, at rtol 1e-6 and
+//! the old 15 ms `max_step`, had found 8 % fewer attempted steps, then
+//! judged not worth a second thing to save with the state.)
 
 use super::integrator::{OdeSystem, advance_atomically};
 use super::step_control::{self, EmbeddedMethod, StepCounts};
-pub use super::step_control::{AdaptiveError, LANDING_SNAP, Tolerances};
+pub use super::step_control::{AdaptiveError, LANDING_SNAP, StepProposal, Tolerances};
 
 /// Butcher tableau of DOPRI5 (HNW Table II.5.2).
 mod tableau {
@@ -123,7 +136,8 @@ impl Dopri5 {
     }
 
     /// Integrates from `t` to exactly `t + h` with error control, and
-    /// returns `t + h`.
+    /// returns `t + h`; starts afresh at `tol.h_max` (no step carried in or
+    /// out: [`Dopri5::advance_from`] with a fresh `None`).
     ///
     /// Atomic: on `Err`, `y` is as it was at the call. A stage or result
     /// state that is not finite counts as a rejected step (the step
@@ -140,10 +154,27 @@ impl Dopri5 {
         y: &mut [f64],
         h: f64,
     ) -> Result<f64, AdaptiveError<S::Error>> {
+        self.advance_from(sys, tol, t, y, h, &mut None)
+    }
+
+    /// [`Dopri5::advance`] starting from the step `proposal` (at most
+    /// `tol.h_max`; `h_max` if it is `None`, not finite or not positive),
+    /// which on success becomes the controller's proposal for the next
+    /// call (module [`step_control`]). On `Err`, and when `h <= 0` or NaN,
+    /// `proposal` is left as it was, as `y` is.
+    pub fn advance_from<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        tol: &Tolerances,
+        t: f64,
+        y: &mut [f64],
+        h: f64,
+        proposal: &mut StepProposal,
+    ) -> Result<f64, AdaptiveError<S::Error>> {
         self.ensure_dim(y.len());
         let mut start = std::mem::take(&mut self.start);
         let result = advance_atomically(&mut start, t, y, h, |t_end, y| {
-            step_control::drive(self, sys, tol, t, t_end, y)
+            step_control::drive(self, sys, tol, t, t_end, y, proposal)
         });
         self.start = start;
         result
@@ -424,19 +455,95 @@ mod tests {
     }
 
     #[test]
+    fn a_carried_proposal_saves_rejections_and_is_all_there_is_to_save() {
+        // The oscillator y'' = -2500 y (period 0.126 s) at rtol 1e-6 takes
+        // steps of about 5 ms; h_max = 0.05 and 20 calls of 0.1 s. Afresh,
+        // every call starts at h_max, ten times too long, and is rejected
+        // at least once on the way down (a rejection shrinks the step by
+        // 5x at most); carried, only the first call is. Measured: 434
+        // accepted (104 rejected) afresh, 435 (69) carried.
+        let sys = || Oscillator { w: 50.0 };
+        let t = tol(1e-6, 0.05);
+        let run = |carry: bool| {
+            let mut dp = Dopri5::new(2);
+            let mut y = [1.0, 0.0];
+            let mut proposal = None;
+            for k in 0..20 {
+                if !carry {
+                    proposal = None;
+                }
+                dp.advance_from(&mut sys(), &t, k as f64 * 0.1, &mut y, 0.1, &mut proposal)
+                    .unwrap();
+            }
+            (dp.counts(), y, proposal)
+        };
+        let ((acc_fresh, rej_fresh), y_fresh, _) = run(false);
+        let ((acc, rej), y, proposal) = run(true);
+        eprintln!("afresh {acc_fresh} ({rej_fresh}), carried {acc} ({rej}), {proposal:?}");
+        assert!(rej + 19 <= rej_fresh, "{rej} vs {rej_fresh}");
+        assert!(
+            acc.abs_diff(acc_fresh) <= acc_fresh / 20,
+            "{acc} vs {acc_fresh}"
+        );
+        // Both are accurate to the tolerance (the exact solution is
+        // cos(50 t); the global error over 2 s, 16 periods, is tens of
+        // rtol as in global_error_follows_the_tolerance).
+        let exact = (50.0_f64 * 2.0).cos();
+        assert!((y[0] - exact).abs() < 1e-4 && (y_fresh[0] - exact).abs() < 1e-4);
+        // The proposal is a step the controller can take, below h_max.
+        let p = proposal.expect("written back");
+        assert!(p > 0.0 && p < 0.05, "{p}");
+        // A fresh integrator given the state and the proposal continues
+        // bit for bit as the one that made them.
+        let mut a = Dopri5::new(2);
+        let mut ya = [1.0, 0.0];
+        let mut pa = None;
+        a.advance_from(&mut sys(), &t, 0.0, &mut ya, 0.1, &mut pa)
+            .unwrap();
+        let (mut yb, mut pb) = (ya, pa);
+        a.advance_from(&mut sys(), &t, 0.1, &mut ya, 0.1, &mut pa)
+            .unwrap();
+        Dopri5::new(2)
+            .advance_from(&mut sys(), &t, 0.1, &mut yb, 0.1, &mut pb)
+            .unwrap();
+        assert_eq!(ya.map(f64::to_bits), yb.map(f64::to_bits));
+        assert_eq!(pa.map(f64::to_bits), pb.map(f64::to_bits));
+        // A proposal that is not finite or not positive, or above h_max,
+        // starts at h_max: as None.
+        for bad in [f64::NAN, f64::INFINITY, -1.0, 0.0, 1.0] {
+            let mut yc = [1.0, 0.0];
+            let mut pc = Some(bad);
+            Dopri5::new(2)
+                .advance_from(&mut sys(), &t, 0.0, &mut yc, 0.1, &mut pc)
+                .unwrap();
+            let mut yd = [1.0, 0.0];
+            let mut pd = None;
+            Dopri5::new(2)
+                .advance_from(&mut sys(), &t, 0.0, &mut yd, 0.1, &mut pd)
+                .unwrap();
+            assert_eq!(yc.map(f64::to_bits), yd.map(f64::to_bits), "{bad}");
+            assert_eq!(pc.map(f64::to_bits), pd.map(f64::to_bits), "{bad}");
+        }
+    }
+
+    #[test]
     fn errors_leave_the_state_untouched() {
         for fail_at in [1, 2, 9, 20] {
             let mut dp = Dopri5::new(2);
             let mut y = [1.0, 0.5];
-            let r = dp.advance(
+            // The step proposal too is as it was.
+            let mut proposal = Some(0.0123);
+            let r = dp.advance_from(
                 &mut Failing { evals: 0, fail_at },
                 &tol(1e-6, 0.1),
                 0.0,
                 &mut y,
                 1.0,
+                &mut proposal,
             );
             assert_eq!(r, Err(AdaptiveError::System("flagged")));
             assert_eq!(y, [1.0, 0.5]);
+            assert_eq!(proposal, Some(0.0123));
         }
     }
 

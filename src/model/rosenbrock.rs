@@ -55,13 +55,20 @@
 //! at most 1, the next step h (0.9 / ||err||)^(1/3) (1/3: err is O(h^3),
 //! the local error of the order-2 solution), limited to factors 0.2 to 5
 //! (not above 1 right after a rejection), the last step landing exactly on
-//! t + h ([`LANDING_SNAP`](super::step_control::LANDING_SNAP)), each call starting afresh at the largest step:
-//! no memory between calls, so nothing but the state and the time needs to
-//! be saved with an FMU state.
+//! t + h ([`LANDING_SNAP`](super::step_control::LANDING_SNAP)).
+//! [`RosenbrockW::advance`] starts each call afresh at the largest step;
+//! [`RosenbrockW::advance_from`] starts from the caller's
+//! [`StepProposal`], the step the controller proposed at the end of the
+//! previous call, and writes back the next one (module
+//! [`step_control`]). The integrator has no memory between calls: with the
+//! proposal saved by the caller along with the state and the time, an FMU
+//! state continues bit for bit.
 
 use super::integrator::{OdeSystem, advance_atomically};
 use super::linalg::{lu_in_place, lu_solve_in_place};
-use super::step_control::{self, AdaptiveError, EmbeddedMethod, StepCounts, Tolerances};
+use super::step_control::{
+    self, AdaptiveError, EmbeddedMethod, StepCounts, StepProposal, Tolerances,
+};
 
 /// A system that provides an approximation A of its Jacobian df/dy whose
 /// non-zero entries lie in a few columns.
@@ -195,7 +202,8 @@ impl RosenbrockW {
     /// returns `t + h`; the same contract as
     /// [`Dopri5::advance`](super::adaptive::Dopri5::advance) (atomic, a
     /// non-finite stage or a singular W counts as a rejected step, an error
-    /// of the system ends the call, `h <= 0` or NaN does nothing).
+    /// of the system ends the call, `h <= 0` or NaN does nothing, each call
+    /// starts afresh at `tol.h_max`).
     pub fn advance<S: ColumnJacobian>(
         &mut self,
         sys: &mut S,
@@ -204,10 +212,26 @@ impl RosenbrockW {
         y: &mut [f64],
         h: f64,
     ) -> Result<f64, AdaptiveError<S::Error>> {
+        self.advance_from(sys, tol, t, y, h, &mut None)
+    }
+
+    /// [`RosenbrockW::advance`] starting from the step `proposal`, which
+    /// on success becomes the proposal for the next call; on `Err` it is
+    /// left as it was (as
+    /// [`Dopri5::advance_from`](super::adaptive::Dopri5::advance_from)).
+    pub fn advance_from<S: ColumnJacobian>(
+        &mut self,
+        sys: &mut S,
+        tol: &Tolerances,
+        t: f64,
+        y: &mut [f64],
+        h: f64,
+        proposal: &mut StepProposal,
+    ) -> Result<f64, AdaptiveError<S::Error>> {
         self.ensure_dim(y.len(), sys.jacobian_columns());
         let mut start = std::mem::take(&mut self.start);
         let result = advance_atomically(&mut start, t, y, h, |t_end, y| {
-            step_control::drive(self, sys, tol, t, t_end, y)
+            step_control::drive(self, sys, tol, t, t_end, y, proposal)
         });
         self.start = start;
         result
@@ -564,15 +588,19 @@ mod tests {
         for fail_at in [1, 2, 5, 20] {
             let mut rw = RosenbrockW::new(2, 1);
             let mut y = [1.0, 0.5];
-            let r = rw.advance(
+            // The step proposal too is as it was.
+            let mut proposal = Some(0.0123);
+            let r = rw.advance_from(
                 &mut Failing { evals: 0, fail_at },
                 &tol(1e-6, 0.1),
                 0.0,
                 &mut y,
                 1.0,
+                &mut proposal,
             );
             assert_eq!(r, Err(AdaptiveError::System("flagged")));
             assert_eq!(y, [1.0, 0.5]);
+            assert_eq!(proposal, Some(0.0123));
         }
     }
 

@@ -19,6 +19,24 @@
 //! the call's end; one that would end within
 //! [`LANDING_SNAP`] of it is stretched onto
 //! it. At most `max_steps` steps are attempted.
+//!
+//! # The step carried between calls
+//!
+//! The first step of a call is the caller's [`StepProposal`], the step the
+//! controller proposed at the end of the previous call, or `h_max` when
+//! there is none (a fresh start, or a proposal that is not finite or not
+//! positive); never more than `h_max`. A call that succeeds writes back
+//! the proposal for the next: if its landing step was shortened to land
+//! (shorter than the standing proposal h), h itself, which the landing
+//! says nothing against; otherwise (the landing step was h, or stretched
+//! onto the end) the landing step times the factor of its error, as after
+//! any accepted step (no growth if it followed a rejection), at most
+//! `h_max`. A call that fails leaves the proposal as it was. The proposal
+//! is the caller's state, not the integrator's: the integrators keep no
+//! memory between calls, so a caller that saves the proposal with its
+//! state (the fish does, with the FMU state) continues bit for bit, and a
+//! caller that passes `None` every time gets the calls' old behaviour of
+//! starting afresh at `h_max`.
 
 use super::integrator::OdeSystem;
 
@@ -68,6 +86,20 @@ const SAFETY: f64 = 0.9;
 const FAC_MIN: f64 = 0.2;
 const FAC_MAX: f64 = 5.0;
 
+/// The step size \[s\] the controller proposes for the first step of the
+/// next call (module documentation), `None` for none (start at `h_max`).
+/// Owned by the caller, which passes it to every call of an advance.
+pub type StepProposal = Option<f64>;
+
+/// The first step of a call from `proposal`: `h_max` if there is none or
+/// it is not finite or not positive, else the proposal, at most `h_max`.
+fn first_step(proposal: StepProposal, h_max: f64) -> f64 {
+    match proposal {
+        Some(h) if h.is_finite() && h > 0.0 => h.min(h_max),
+        _ => h_max,
+    }
+}
+
 /// Accepted and rejected steps of an adaptive integrator.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct StepCounts {
@@ -106,7 +138,9 @@ pub(super) trait EmbeddedMethod<S: OdeSystem> {
 }
 
 /// Integrates from `t` to exactly `t_end` with `method`'s steps under the
-/// control of the module documentation, updating `y`.
+/// control of the module documentation, updating `y`; starts from
+/// `proposal` and, on success only, writes the proposal for the next call
+/// into it.
 pub(super) fn drive<S: OdeSystem, M: EmbeddedMethod<S>>(
     method: &mut M,
     sys: &mut S,
@@ -114,6 +148,7 @@ pub(super) fn drive<S: OdeSystem, M: EmbeddedMethod<S>>(
     t: f64,
     t_end: f64,
     y: &mut [f64],
+    proposal: &mut StepProposal,
 ) -> Result<(), AdaptiveError<S::Error>> {
     if !(t.is_finite() && t_end.is_finite()) {
         return Err(AdaptiveError::StepSizeTooSmall { t, h: t_end - t });
@@ -123,7 +158,7 @@ pub(super) fn drive<S: OdeSystem, M: EmbeddedMethod<S>>(
     } else {
         t_end - t
     };
-    let mut h = h_max;
+    let mut h = first_step(*proposal, h_max);
     let mut t_cur = t;
     method.begin(sys, t_cur, y)?;
     let mut just_rejected = false;
@@ -150,10 +185,15 @@ pub(super) fn drive<S: OdeSystem, M: EmbeddedMethod<S>>(
             };
             let fac = if just_rejected { fac.min(1.0) } else { fac };
             just_rejected = false;
+            let next = (h_try * fac).min(h_max);
             if last {
+                // A landing step shortened to land says nothing against the
+                // standing proposal h; one of h or stretched is judged as
+                // any accepted step.
+                *proposal = Some(if h_try < h { h } else { next });
                 return Ok(());
             }
-            h = (h_try * fac).min(h_max);
+            h = next;
         } else {
             method.counts_mut().rejected += 1;
             just_rejected = true;
