@@ -96,12 +96,16 @@ fn write_states<T: TailTable>(y: &[f64], values: &mut Values) {
 }
 
 /// Bytes of the serialized model: a version, the clock (the time, its
-/// carry and the grid origin), the state vector and the servos' held
+/// carry and the grid origin), the state vector, the servos' held
 /// command (a byte 0 for none, or 1, the index of its update instant and
-/// one reference per joint), little-endian (the parameters travel in the
-/// Values). Version 2 added the held command, version 3 the clock's carry
-/// (the compensated sum of the time, module `model::clock`).
-const SERIAL_VERSION: u32 = 3;
+/// one reference per joint) and the adaptive integrator's step proposal (a
+/// byte 0 for none, or 1 and the step, finite and >= 0), little-endian
+/// (the parameters travel in the Values). Version 2 added the held
+/// command, version 3 the clock's carry (the compensated sum of the time,
+/// module `model::clock`), version 4 the step proposal
+/// ([`Fish::step_proposal`]: the step carried from one advance to the
+/// next, without which a restored state would not continue bit for bit).
+const SERIAL_VERSION: u32 = 4;
 
 impl<T: TailTable> Slave for FishSlaveOf<T> {
     fn info() -> &'static ModelInfo {
@@ -219,6 +223,13 @@ impl<T: TailTable> Slave for FishSlaveOf<T> {
                 }
             }
         }
+        match self.fish.step_proposal() {
+            None => out.push(0),
+            Some(h) => {
+                out.push(1);
+                out.extend_from_slice(&h.to_le_bytes());
+            }
+        }
     }
 
     fn deserialize(bytes: &[u8], values: &Values) -> Result<Self, String> {
@@ -256,6 +267,11 @@ impl<T: TailTable> Slave for FishSlaveOf<T> {
             }
             other => return Err(format!("held-command flag {other}, expected 0 or 1")),
         };
+        let proposal = match reader.take::<1>()?[0] {
+            0 => None,
+            1 => Some(f64::from_le_bytes(reader.take()?)),
+            other => return Err(format!("step-proposal flag {other}, expected 0 or 1")),
+        };
         if !reader.0.is_empty() {
             return Err(format!(
                 "{} unexpected bytes after the fish state",
@@ -270,6 +286,8 @@ impl<T: TailTable> Slave for FishSlaveOf<T> {
         })?;
         fish.restore_clock(clock);
         fish.restore_command(hold).map_err(|e| e.to_string())?;
+        fish.restore_step_proposal(proposal)
+            .map_err(|e| e.to_string())?;
         let (inputs, _) = inputs_from::<T>(values);
         fish.set_state(&y, &inputs).map_err(|e| e.to_string())?;
         Ok(Self::new(fish))

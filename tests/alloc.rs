@@ -322,9 +322,11 @@ fn the_serialized_state_holds_the_fish_state() {
     }
     assert_eq!(st, OK);
     // fmu/fmi-layer/src/snapshot.rs: 24 header bytes and a 4-byte CRC around the
-    // payload; the fish's part of the payload is a u32 version, time, grid
-    // origin, a u64 length and the state vector (src/slave.rs, serialize).
-    let fish_part = 4 + 8 + 8 + 8 + 8 * STATE_LEN;
+    // payload; the fish's part of the payload is a u32 version, the time,
+    // its carry and the grid origin, a u64 length, the state vector, and a
+    // flag byte each for the held command and the step proposal (none
+    // here: RK4 without a command period; src/slave.rs, serialize).
+    let fish_part = 4 + 3 * 8 + 8 + 8 * STATE_LEN + 2;
     assert!(size >= 24 + fish_part + 4, "{size} bytes");
     assert_eq!(&buf[..8], b"FMI2SNAP");
 }

@@ -427,3 +427,81 @@ fn absent_optional_times_with_stray_bits_are_refused() {
     assert_eq!(f.restore(&b).0, ERROR);
     assert_eq!(f.restore(&good), (OK, OK));
 }
+
+/// An instance stepping 10 ms at a time with an adaptive integrator
+/// (rtol 1e-5, `max_step` 10 ms: a setting of examples/step_study.rs),
+/// DOPRI5 or, with `implicit`, ROS34PW2, after 0.3 s.
+fn adaptive_fish(implicit: bool) -> Fmu {
+    let f = Fmu::new("fish");
+    assert_eq!(
+        f.set_real(&[Var::Tolerance.vr(), Var::MaxStep.vr()], &[1e-5, 0.01]),
+        OK
+    );
+    assert_eq!(
+        f.set_boolean(&[Var::ImplicitServos.vr()], &[i32::from(implicit)]),
+        OK
+    );
+    f.init(0.0);
+    for k in 0..30 {
+        assert_eq!(f.step(k as f64 * 0.01, 0.01), OK);
+    }
+    f
+}
+
+/// The outputs' bits after each of 20 more steps of 10 ms from 0.3 s.
+fn continue_bits(f: &Fmu) -> Vec<u64> {
+    (0..20)
+        .flat_map(|k| {
+            assert_eq!(
+                f.step(0.3 + k as f64 * 0.01, 0.01),
+                OK,
+                "{:?}",
+                f.messages()
+            );
+            f.outputs().into_iter().map(f64::to_bits)
+        })
+        .collect()
+}
+
+/// The step an adaptive integrator carries from one fmi2DoStep to the next
+/// is part of the FMU state (src/slave.rs, version 4: the last 9 bytes of
+/// the payload, a flag and the step): a state saved and restored in another
+/// instance continues bit for bit, with DOPRI5 and with ROS34PW2, and the
+/// proposal in it matters (another valid proposal continues differently).
+/// A proposal that is not finite or negative, or a bad flag, is refused.
+#[test]
+fn an_adaptive_integrators_state_continues_bit_for_bit() {
+    for implicit in [false, true] {
+        let a = adaptive_fish(implicit);
+        let saved = a.state().bytes;
+        let expected = continue_bits(&a);
+        let b = Fmu::new("fish");
+        assert_eq!(b.restore(&saved), (OK, OK), "implicit {implicit}");
+        assert_eq!(continue_bits(&b), expected, "implicit {implicit}");
+        // The proposal: flag 1, then a step within max_step.
+        let at = saved.len() - 4 - 9;
+        assert_eq!(saved[at], 1, "a proposal is saved");
+        let h = f64::from_le_bytes(saved[at + 1..at + 9].try_into().unwrap());
+        assert!(h > 0.0 && h <= 0.01, "{h}");
+        let forge = |flag: u8, v: f64| {
+            let mut bytes = saved.clone();
+            bytes[at] = flag;
+            bytes[at + 1..at + 9].copy_from_slice(&v.to_le_bytes());
+            fix_crc(&mut bytes);
+            bytes
+        };
+        let other = Fmu::new("fish");
+        assert_eq!(other.restore(&forge(1, 0.5 * h)), (OK, OK));
+        assert_ne!(continue_bits(&other), expected, "implicit {implicit}");
+        for (flag, v) in [(1, f64::NAN), (1, f64::INFINITY), (1, -1e-3), (2, h)] {
+            let g = Fmu::new("fish");
+            let (d, _) = g.restore(&forge(flag, v));
+            assert_eq!(d, ERROR, "flag {flag}, proposal {v:e}");
+            assert!(
+                g.logged("step proposal") || g.logged("step-proposal flag"),
+                "{:?}",
+                g.messages()
+            );
+        }
+    }
+}

@@ -102,11 +102,13 @@ fn errors(run: &[Outputs], reference: &[Outputs]) -> (f64, f64, f64) {
 )]
 fn adaptive_matches_the_fine_reference_at_cruise_and_at_the_servo_limit() {
     // (inputs, bounds on position, joint angle, thrust / rms) = 3x the
-    // figures measured at rtol 1e-6 and the default max_step 3 ms:
-    // 1.6e-9 m, 6.2e-9 rad, 1.05e-6 at the defaults; 5.5e-7 m, 7.9e-6 rad,
-    // 3.3e-4 at 2.8 Hz and 7.4 V, where the servo voltage saturates every
-    // half beat (a kink in the right-hand side that the step control must
-    // find).
+    // figures measured at rtol 1e-6 and the default max_step 3 ms, each
+    // advance starting afresh at max_step: 1.6e-9 m, 6.2e-9 rad, 1.05e-6
+    // at the defaults; 5.5e-7 m, 7.9e-6 rad, 3.3e-4 at 2.8 Hz and 7.4 V,
+    // where the servo voltage saturates every half beat (a kink in the
+    // right-hand side that the step control must find). With the step
+    // carried between advances: 1.5e-9 m, 6.6e-9 rad, 8.4e-7 and 3.8e-7 m,
+    // 8.2e-6 rad, 3.6e-4 (within 1.1x of those; the bounds are kept).
     let saturated = Inputs {
         tbf: 2.8,
         servo_voltage: 7.4,
@@ -133,9 +135,12 @@ fn adaptive_matches_the_fine_reference_at_cruise_and_at_the_servo_limit() {
 fn the_error_follows_the_tolerance() {
     // Tolerance proportionality (HNW sec. II.4): 100x tighter gives up to
     // 100x smaller errors in the joint angles and the thrust (measured from
-    // 1e-5 to 1e-7 at max_step 3 ms: 4.7e-8 -> 1.8e-9 rad and 1.6e-5 ->
-    // 3.0e-7 of the rms thrust, 26x and 53x; the joint error at 1e-7 is
-    // near the reference's own); asserted: more than 20x.
+    // 1e-5 to 1e-7 at max_step 3 ms with the step carried between
+    // advances: 2.6e-8 -> 1.7e-9 rad and 9.0e-6 -> 2.8e-7 of the rms
+    // thrust, 16x and 32x; the joint error at 1e-7 is near the
+    // reference's own, and the carry made 1e-5 more accurate (4.7e-8 rad
+    // and 1.6e-5 afresh, 26x and 53x then)); asserted: more than 10x for
+    // the joints, 20x for the thrust.
     let reference = reference(&Inputs::DEFAULT);
     let (_, joint_loose, thrust_loose) =
         errors(&run(adaptive(1e-5), &Inputs::DEFAULT).out, &reference);
@@ -145,7 +150,7 @@ fn the_error_follows_the_tolerance() {
         "joint {joint_loose:.2e} -> {joint_tight:.2e} rad, thrust {thrust_loose:.2e} -> {thrust_tight:.2e}"
     );
     assert!(
-        joint_loose / joint_tight > 20.0,
+        joint_loose / joint_tight > 10.0,
         "{joint_loose} {joint_tight}"
     );
     assert!(
@@ -177,7 +182,9 @@ fn adaptive_needs_fewer_evaluations_than_rk4_at_rk4s_thrust_error() {
     // RK4's that the Kp 40 V/rad servo allowed (max_step 15 ms) is out of
     // reach. Measured at rtol 1e-4: 1 634 accepted and 35 rejected steps
     // in the 4 s run, 2 504 evaluations per second, 0.63 of RK4's, at
-    // 1.25x RK4's thrust error. Asserted: the counts as
+    // 1.25x RK4's thrust error, each advance starting afresh at max_step;
+    // 1 634 and 27, 2 492 (0.62) at 1.25x with the step carried between
+    // advances. Asserted: the counts as
     // described, under 0.7 of the evaluations, within 2x of the thrust
     // error.
     let reference = reference(&Inputs::DEFAULT);
@@ -196,4 +203,54 @@ fn adaptive_needs_fewer_evaluations_than_rk4_at_rk4s_thrust_error() {
     );
     assert!(dp_evals < 0.7 * rk4_evals, "{dp_evals} vs {rk4_evals}");
     assert!(dp_err < 2.0 * rk4_err, "{dp_err} vs {rk4_err}");
+}
+
+/// Steps accepted and rejected and evaluations per simulated second over
+/// 4 s of 10 ms advances from rest with the tail on the reference (the
+/// step study's run), carrying the step proposal from one advance to the
+/// next (`carry`, what the fish does) or clearing it before each advance
+/// (each starts afresh at `max_step`, as before the carry).
+fn cost_per_second(params: Params, inputs: &Inputs, carry: bool) -> [f64; 3] {
+    let mut f = fish(params);
+    f.place_tail_on_reference(inputs).expect("valid");
+    let before = f.evaluations();
+    let n = (RUN / COMM).round() as usize;
+    for _ in 0..n {
+        if !carry {
+            f.restore_step_proposal(None).expect("none is valid");
+        }
+        f.advance(inputs, COMM).expect("swims");
+    }
+    let (accepted, rejected) = f.adaptive_steps();
+    let evaluations = f.evaluations() - before;
+    [accepted, rejected, evaluations].map(|v| v as f64 / RUN)
+}
+
+#[test]
+fn carrying_the_step_cuts_rejections_at_10_ms_communication_steps() {
+    // DOPRI5 at max_step 10 ms and rtol 1e-5 at the defaults (a row of the
+    // step study): afresh every advance starts at 10 ms, longer than the
+    // error allows after the steps of the previous one, and is rejected.
+    // Carried, the first step is the one the controller proposed at the
+    // end of the last advance. Measured by this test (per simulated
+    // second): afresh 254 accepted, 111 rejected, 2 193 evaluations (the
+    // study's figures before the carry); carried 262, 26 and 1 732. The
+    // bounds: rejections below 0.35 of afresh (0.24 measured), evaluations
+    // below 0.85 (0.79), accepted steps within 10 % (+3 %).
+    let params = Params {
+        max_step: 0.01,
+        ..adaptive(1e-5)
+    };
+    let [acc_afresh, rej_afresh, ev_afresh] = cost_per_second(params, &Inputs::DEFAULT, false);
+    let [acc, rej, ev] = cost_per_second(params, &Inputs::DEFAULT, true);
+    println!(
+        "DOPRI5 10 ms, rtol 1e-5, per simulated s: afresh {acc_afresh} ({rej_afresh} rejected), \
+         {ev_afresh} evaluations; carried {acc} ({rej}), {ev}"
+    );
+    assert!(rej < 0.35 * rej_afresh, "{rej} vs {rej_afresh}");
+    assert!(ev < 0.85 * ev_afresh, "{ev} vs {ev_afresh}");
+    assert!(
+        (acc / acc_afresh - 1.0).abs() < 0.1,
+        "{acc} vs {acc_afresh}"
+    );
 }

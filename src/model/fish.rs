@@ -1,7 +1,10 @@
 //! The whole fish: the Fossen head as a 6-DOF floating base, the n-link tail
 //! by Kane's method, fully coupled, with Lighthill's reactive forces, drag,
 //! hydrostatics and the servos; integrated by RK4 on a fixed time grid
-//! (`tolerance` = 0) or by the adaptive Dormand-Prince 5(4) integrator.
+//! (`tolerance` = 0) or by an adaptive integrator (Dormand-Prince 5(4), or
+//! the linearly implicit ROS34PW2 with `implicit_servos`), whose step
+//! controller's proposal is carried from one advance to the next as part of
+//! the fish's state ([`Fish::step_proposal`]).
 //!
 //! # Equations of motion
 //!
@@ -51,7 +54,7 @@
 
 use nalgebra::DMatrix;
 
-use super::adaptive::{AdaptiveError, Dopri5};
+use super::adaptive::{AdaptiveError, Dopri5, StepProposal};
 use super::body::Body;
 use super::clock::Clock;
 use super::command::{self, CommandHold};
@@ -92,6 +95,13 @@ pub struct Fish {
     command: Option<CommandHold>,
     /// Copy of `command` at the start of an advance, to undo a failed one.
     command_backup: Option<CommandHold>,
+    /// The adaptive integrators' proposed first step of the next advance
+    /// (module `step_control`), carried from one advance (and one segment
+    /// of a held command) to the next; `None` at the start and with RK4.
+    step_proposal: StepProposal,
+    /// Copy of `step_proposal` at the start of an advance, to undo a
+    /// failed one.
+    step_proposal_backup: StepProposal,
 }
 
 impl Fish {
@@ -126,6 +136,8 @@ impl Fish {
             refresh_dy: vec![0.0; layout.len()],
             command: None,
             command_backup: None,
+            step_proposal: None,
+            step_proposal_backup: None,
         };
         fish.refresh_outputs(&Inputs::DEFAULT)?;
         Ok(fish)
@@ -135,10 +147,12 @@ impl Fish {
     /// ideal-servo mode, places the joints on their references.
     /// The start time t_0 is also the origin of the servos' command
     /// updates t_k = t_0 + k T_u; the held command is sampled anew at the
-    /// next advance.
+    /// next advance, and an adaptive integrator starts afresh at `max_step`
+    /// (the step proposal is cleared).
     pub fn set_time(&mut self, t: f64) {
         self.clock = Clock::starting_at(t);
         self.command = None;
+        self.step_proposal = None;
     }
 
     /// Starts the tail on its reference at the current phase (so that an
@@ -168,11 +182,37 @@ impl Fish {
         self.clock
     }
 
-    /// Restores the clock, as saved with an FMU state; the held command is
-    /// cleared (restore it with [`Fish::restore_command`]).
+    /// Restores the clock, as saved with an FMU state; the held command and
+    /// the step proposal are cleared (restore them with
+    /// [`Fish::restore_command`] and [`Fish::restore_step_proposal`]).
     pub fn restore_clock(&mut self, clock: Clock) {
         self.clock = clock;
         self.command = None;
+        self.step_proposal = None;
+    }
+
+    /// The step \[s\] the adaptive integrator's controller proposed at the
+    /// end of the last advance, with which the next one starts (`None`
+    /// before the first adaptive advance, after [`Fish::set_time`], and
+    /// always with RK4), to be saved with an FMU state: without it a
+    /// restored state would start its next advance at `max_step` and not
+    /// continue bit for bit.
+    pub fn step_proposal(&self) -> Option<f64> {
+        self.step_proposal
+    }
+
+    /// Restores the step proposal saved by [`Fish::step_proposal`]: a
+    /// finite step >= 0 (0 starts at `max_step`, as `None` does), or `None`.
+    pub fn restore_step_proposal(&mut self, proposal: Option<f64>) -> Result<(), ModelError> {
+        if let Some(h) = proposal
+            && !(h.is_finite() && h >= 0.0)
+        {
+            return Err(ModelError::InvalidInput(format!(
+                "a step proposal of {h} s, finite and >= 0 expected"
+            )));
+        }
+        self.step_proposal = proposal;
+        Ok(())
     }
 
     /// The servos' held command (with a command period T_u > 0, after the
@@ -399,11 +439,13 @@ impl Fish {
     /// Advances the fish by `h` seconds (any h > 0, landing exactly at t + h)
     /// with inputs `inputs + rates * (t' - t)`: with RK4 (`tolerance` = 0) in
     /// whole internal steps on the grid plus partial steps, with the
-    /// adaptive integrator in steps of its own choosing, within the budget
+    /// adaptive integrator in steps of its own choosing (the first the one
+    /// its controller proposed at the end of the last advance,
+    /// [`Fish::step_proposal`]), within the budget
     /// of [`adaptive_step_budget`](step_policy::adaptive_step_budget). A
     /// call too long for either ([`step_policy::plan`]) is refused before
     /// any work, as [`ModelError::StepTooLong`]. The step is atomic: on
-    /// error, the fish is left exactly as it was.
+    /// error, the fish is left exactly as it was (its step proposal too).
     pub fn advance_interpolated(
         &mut self,
         inputs: &Inputs,
@@ -433,6 +475,7 @@ impl Fish {
         end_inputs.validate()?;
         self.backup.copy_from_slice(&self.state);
         self.command_backup.clone_from(&self.command);
+        self.step_proposal_backup = self.step_proposal;
         let result = match self.command_period() {
             None => self.integrate(inputs, rates, plan, t0, t0, span),
             Some(period) => self.integrate_held(inputs, rates, plan, period, t0, span),
@@ -456,10 +499,12 @@ impl Fish {
         Ok(())
     }
 
-    /// Puts the state and the held command back as they were at the start
-    /// of the advance.
+    /// Puts the state, the held command and the step proposal back as they
+    /// were at the start of the advance (of which [`Fish::integrate_held`]
+    /// may have run several segments).
     fn undo_advance(&mut self) {
         self.state.copy_from_slice(&self.backup);
+        self.step_proposal = self.step_proposal_backup;
         if self.command != self.command_backup {
             std::mem::swap(&mut self.command, &mut self.command_backup);
             // The memo may hold an evaluation with the later command.
@@ -500,11 +545,25 @@ impl Fish {
         match plan {
             Plan::Adaptive(tol) => self
                 .dopri
-                .advance(&mut sys, &tol, t, &mut self.state, h)
+                .advance_from(
+                    &mut sys,
+                    &tol,
+                    t,
+                    &mut self.state,
+                    h,
+                    &mut self.step_proposal,
+                )
                 .map_err(adaptive_error),
             Plan::LinearlyImplicit(tol) => self
                 .rosenbrock
-                .advance(&mut sys, &tol, t, &mut self.state, h)
+                .advance_from(
+                    &mut sys,
+                    &tol,
+                    t,
+                    &mut self.state,
+                    h,
+                    &mut self.step_proposal,
+                )
                 .map_err(adaptive_error),
             Plan::FixedStep { dt } => self.rk4.advance(
                 &mut sys,
@@ -754,6 +813,124 @@ mod tests {
         })
         .expect("adaptive accepts it");
         assert_rolls_within_the_default_runs_bound(&mut fish, 1.0);
+    }
+
+    /// A fish with DOPRI5 at rtol 1e-5 and `max_step` 10 ms (a setting of
+    /// the step study) and the servo command held every 8 ms, after 0.2 s
+    /// of 10 ms advances (the next advance runs two segments, 8 and 2 ms).
+    fn carrying_fish() -> Fish {
+        let mut params = Params {
+            tolerance: 1e-5,
+            max_step: 0.01,
+            ..Params::DEFAULT
+        };
+        params.servo.command_period = 0.008;
+        let mut fish = Fish::new(params).unwrap();
+        assert_eq!(fish.step_proposal(), None, "none at the start");
+        for _ in 0..20 {
+            fish.advance(&Inputs::DEFAULT, 0.01).unwrap();
+        }
+        fish
+    }
+
+    #[test]
+    fn the_step_proposal_is_state_undone_with_a_failed_advance() {
+        let base = carrying_fish();
+        let p = base.step_proposal().expect("carried");
+        assert!(p > 0.0 && p <= 0.01, "{p}");
+        // The fish with its tail straight and still (amplitude 0, the held
+        // command sampled anew: zero), no lateral motion, pitched `offset`
+        // short of the singularity (pi/2) and pitching up at 5 rad/s: it
+        // stays in its plane of symmetry (roll, yaw and their rates exactly
+        // 0), so the pitch passes through pi/2 and DOPRI5 steps over it
+        // unless a stage lands within 1e-6 rad of it: then the advance
+        // fails. The offset at which the pitch reaches pi/2 at the
+        // advance's end is found by bisection: there the last stage of the
+        // second of the advance's two segments (a command instant at 8 ms)
+        // lands in the singularity, and the advance fails after its first
+        // segment carried a new proposal on to the second.
+        let still = Inputs {
+            amplitude_scale: 0.0,
+            ..Inputs::DEFAULT
+        };
+        let n = base.links();
+        let pitched = |offset: f64| {
+            let mut fish = base.clone();
+            let mut y = fish.state().to_vec();
+            for i in [1, 3, 5, 7, 9, 11] {
+                y[i] = 0.0;
+            }
+            y[12..12 + 2 * n].fill(0.0);
+            y[4] = std::f64::consts::FRAC_PI_2 - offset;
+            y[10] = 5.0;
+            fish.restore_command(None).unwrap();
+            fish.set_state(&y, &still).unwrap();
+            fish
+        };
+        // 0.02 rad is passed within the 10 ms, 0.1 rad is not.
+        let (mut past, mut short) = (0.02, 0.1);
+        let mut failed = None;
+        for _ in 0..100 {
+            let offset = 0.5 * (past + short);
+            let mut fish = pitched(offset);
+            let (before, steps) = (fish.state().to_vec(), fish.adaptive_steps());
+            match fish.advance(&still, 0.01) {
+                Ok(()) => {
+                    if fish.state()[4] > std::f64::consts::FRAC_PI_2 {
+                        past = offset;
+                    } else {
+                        short = offset;
+                    }
+                }
+                Err(e) => {
+                    failed = Some((fish, before, steps, e, offset));
+                    break;
+                }
+            }
+        }
+        let (fish, before, (accepted, _), err, offset) =
+            failed.expect("a stage at the singularity");
+        assert!(
+            matches!(err, ModelError::PitchSingularity { time } if (time - 0.21).abs() < 1e-12),
+            "{err}"
+        );
+        // At the end of the advance (0.2 s + 10 ms), after steps were
+        // accepted in the first segment.
+        let accepted_before_failure = fish.adaptive_steps().0 - accepted;
+        assert!(accepted_before_failure >= 1, "{accepted_before_failure}");
+        // That segment alone, an advance of 8 ms from the same fish, changes
+        // the proposal: the failed advance had changed it too.
+        let mut first_segment = pitched(offset);
+        first_segment.advance(&still, 0.008).unwrap();
+        assert_ne!(first_segment.step_proposal(), Some(p));
+        assert_eq!(fish.step_proposal().map(f64::to_bits), Some(p.to_bits()));
+        assert_eq!(fish.state(), &before[..]);
+        assert_eq!(fish.clock(), base.clock());
+    }
+
+    #[test]
+    fn the_step_proposal_is_cleared_by_a_new_start_and_restored_checked() {
+        let mut fish = carrying_fish();
+        let p = fish.step_proposal().expect("carried");
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -1e-3] {
+            let err = fish.restore_step_proposal(Some(bad)).unwrap_err();
+            assert!(err.to_string().contains("step proposal"), "{err}");
+            assert_eq!(fish.step_proposal(), Some(p), "{bad}: unchanged");
+        }
+        for good in [None, Some(0.0), Some(2e-3)] {
+            fish.restore_step_proposal(good).unwrap();
+            assert_eq!(fish.step_proposal(), good);
+        }
+        fish.restore_clock(fish.clock());
+        assert_eq!(fish.step_proposal(), None, "restore_clock clears it");
+        fish.advance(&Inputs::DEFAULT, 0.01).unwrap();
+        assert!(fish.step_proposal().is_some());
+        fish.set_time(0.0);
+        assert_eq!(fish.step_proposal(), None, "set_time clears it");
+        // Fixed-step RK4 has none.
+        let mut rk4 = Fish::new(Params::DEFAULT).unwrap();
+        rk4.advance(&Inputs::DEFAULT, 0.05).unwrap();
+        assert_eq!(rk4.step_proposal(), None);
     }
 
     #[test]
