@@ -237,7 +237,8 @@ def test_adaptive_integrator_agrees_with_rk4_and_restores_bit_identically(md, un
         assert abs(x - y) < tol, (name, x, y)
     assert a != b  # a different integrator, not the same code path
     # Its FMU state continues bit-identically, in place and in a fresh
-    # instance (the adaptive integrator carries nothing between steps).
+    # instance (the step the adaptive integrator carries from one step to
+    # the next is part of the FMU state).
     state = dp.getFMUstate()
     serialized = dp.serializeFMUstate(state)
     first = run(dp, vr, 0.5, t=2.0)
@@ -288,7 +289,8 @@ def test_the_linearly_implicit_integrator_is_selected_and_within_its_measured_er
     # A third integrator: not RK4's results, nor DOPRI5's at the same
     # settings.
     assert b != a and b != c
-    # Nothing carried between calls: its FMU state continues bit for bit.
+    # The step carried between calls is in the FMU state: it continues bit
+    # for bit.
     state = row.getFMUstate()
     first = run(row, vr, 0.5, t=2.0)
     row.setFMUstate(state)
