@@ -17,9 +17,11 @@ change still to come estimated from the geometric decay of those changes
 
 The command line runs fish.fmu with its linearly implicit integrator
 ROS34PW2 at rtol 3e-4 and 10 ms steps at most (``--integrator ros34pw2``,
-the default; :data:`INTEGRATORS`): on the default grid every speed is
-within 0.01 cm/s of the FMU's default RK4 at 1 ms (``--integrator rk4``),
-every run stops at the same window, and the sweep takes about 0.45 of the
+the default; :data:`INTEGRATORS`): on the default grid the peaks are
+within 0.003 cm/s of those with the FMU's default RK4 at 1 ms
+(``--integrator rk4``), 137 of the 140 runs stop at the same window with
+speeds within 0.0075 cm/s, three stop a window earlier or later (within
+0.04 cm/s, inside the settling tolerance), and the sweep takes 0.44 of the
 time. The library's :class:`Settings` keep the FMU's default integrator
 unless told otherwise.
 
@@ -114,9 +116,10 @@ class Settings:
 
 #: The integrators the command line offers (``--integrator``), as
 #: :class:`Settings` fields. The CLI's default is ``ros34pw2``: on the
-#: default grid its speeds are within 0.01 cm/s of RK4's at 1 ms in every
-#: row, the peaks within 0.004 cm/s, each run stopping at the same window,
-#: at about 0.45 of RK4's time (BENCHMARKS.md, section 5, "The sweep").
+#: default grid its peaks are within 0.003 cm/s of RK4's at 1 ms, its
+#: speeds within 0.0075 cm/s where a run stops at the same window (137 of
+#: 140 runs; the others within 0.04 cm/s), at 0.44 of RK4's time
+#: (BENCHMARKS.md, section 5, "The sweep").
 #: ``rk4`` is the FMU's default integrator (RK4 at 1 ms, the reference),
 #: ``dopri5`` the explicit adaptive one at 1e-6.
 INTEGRATORS = {
@@ -408,7 +411,7 @@ def main(argv=None) -> int:
                         help=f"relative tolerance of the steady speed (default: {Settings.rtol:g})")
     parser.add_argument("--integrator", choices=list(INTEGRATORS), default=DEFAULT_INTEGRATOR,
                         help=f"the FMU's integrator for the runs (default: {DEFAULT_INTEGRATOR} "
-                             "at rtol 3e-4, speeds within 0.01 cm/s of rk4's at about 0.45 of "
+                             "at rtol 3e-4, peaks within 0.003 cm/s of rk4's at 0.44 of "
                              "its time; rk4: the FMU's default, RK4 at 1 ms; dopri5: "
                              "Dormand-Prince at 1e-6)")
     parser.add_argument("--integrator-tolerance", type=float,

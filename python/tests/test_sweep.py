@@ -118,10 +118,12 @@ def test_the_adaptive_integrators_give_the_same_speeds(fmu_path, local_rows, int
     # speeds were off by 1.2e-6 (1 Hz, 0.5 m) and 1.9e-5 (1.5 Hz, 1.1 m)
     # relative at the former servo defaults (Kp 40, J_r 0.02), RK4's at 1 ms
     # by 9.5e-8 and 3.4e-8. ROS34PW2 at 3e-4 (the CLI's default): on the
-    # default grid every speed within 0.0075 cm/s of RK4's, each run
-    # stopping at the same window (BENCHMARKS.md, section 5, "The sweep").
-    # Asserted: the same stopping window and speeds within 0.01 cm/s (the
-    # resolution of the sweep's peaks), far inside the 1 % tolerance here.
+    # default grid every speed within 0.0075 cm/s of RK4's where the run
+    # stops at the same window, 137 of 140 runs (BENCHMARKS.md, section 5,
+    # "The sweep"). Asserted at these two points, which are not near a
+    # stopping decision: the same stopping window and speeds within
+    # 0.01 cm/s (the resolution of the sweep's peaks), far inside the 1 %
+    # tolerance here.
     points, rows = local_rows
     settings = sweep.Settings(rtol=SETTINGS.rtol, atol=SETTINGS.atol, t_max=SETTINGS.t_max,
                               **sweep.INTEGRATORS[integrator])
