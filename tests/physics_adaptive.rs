@@ -14,7 +14,7 @@
 
 mod common;
 
-use common::{fish, max_abs, sample};
+use common::{cost_per_second, fish, max_abs, sample};
 use fish::model::{Inputs, Outputs, Params};
 
 /// Communication step and run length of the study.
@@ -205,27 +205,6 @@ fn adaptive_needs_fewer_evaluations_than_rk4_at_rk4s_thrust_error() {
     assert!(dp_err < 2.0 * rk4_err, "{dp_err} vs {rk4_err}");
 }
 
-/// Steps accepted and rejected and evaluations per simulated second over
-/// 4 s of 10 ms advances from rest with the tail on the reference (the
-/// step study's run), carrying the step proposal from one advance to the
-/// next (`carry`, what the fish does) or clearing it before each advance
-/// (each starts afresh at `max_step`, as before the carry).
-fn cost_per_second(params: Params, inputs: &Inputs, carry: bool) -> [f64; 3] {
-    let mut f = fish(params);
-    f.place_tail_on_reference(inputs).expect("valid");
-    let before = f.evaluations();
-    let n = (RUN / COMM).round() as usize;
-    for _ in 0..n {
-        if !carry {
-            f.restore_step_proposal(None).expect("none is valid");
-        }
-        f.advance(inputs, COMM).expect("swims");
-    }
-    let (accepted, rejected) = f.adaptive_steps();
-    let evaluations = f.evaluations() - before;
-    [accepted, rejected, evaluations].map(|v| v as f64 / RUN)
-}
-
 #[test]
 fn carrying_the_step_cuts_rejections_at_10_ms_communication_steps() {
     // DOPRI5 at max_step 10 ms and rtol 1e-5 at the defaults (a row of the
@@ -241,8 +220,9 @@ fn carrying_the_step_cuts_rejections_at_10_ms_communication_steps() {
         max_step: 0.01,
         ..adaptive(1e-5)
     };
-    let [acc_afresh, rej_afresh, ev_afresh] = cost_per_second(params, &Inputs::DEFAULT, false);
-    let [acc, rej, ev] = cost_per_second(params, &Inputs::DEFAULT, true);
+    let [acc_afresh, rej_afresh, ev_afresh] =
+        cost_per_second(params, &Inputs::DEFAULT, RUN, COMM, false);
+    let [acc, rej, ev] = cost_per_second(params, &Inputs::DEFAULT, RUN, COMM, true);
     println!(
         "DOPRI5 10 ms, rtol 1e-5, per simulated s: afresh {acc_afresh} ({rej_afresh} rejected), \
          {ev_afresh} evaluations; carried {acc} ({rej}), {ev}"

@@ -15,7 +15,7 @@
 
 mod common;
 
-use common::{fish, max_abs, mean, sample};
+use common::{cost_per_second, fish, max_abs, mean, sample};
 use fish::model::{Inputs, Outputs, Params};
 
 /// Communication step and run length (those of the step study).
@@ -228,27 +228,6 @@ fn stable_in_the_friction_band_where_rk4_is_not() {
     assert_eq!(steps, (100, 0));
 }
 
-/// Steps accepted and rejected and evaluations per simulated second over
-/// `RUN` seconds of 10 ms advances from rest with the tail on the
-/// reference, carrying the step proposal from one advance to the next
-/// (`carry`, what the fish does) or clearing it before each advance (each
-/// starts afresh at `max_step`, as before the carry).
-fn cost_per_second(params: Params, inputs: &Inputs, carry: bool) -> [f64; 3] {
-    let mut f = fish(params);
-    f.place_tail_on_reference(inputs).expect("valid");
-    let before = f.evaluations();
-    let n = (RUN / COMM).round() as usize;
-    for _ in 0..n {
-        if !carry {
-            f.restore_step_proposal(None).expect("none is valid");
-        }
-        f.advance(inputs, COMM).expect("swims");
-    }
-    let (accepted, rejected) = f.adaptive_steps();
-    let evaluations = f.evaluations() - before;
-    [accepted, rejected, evaluations].map(|v| v as f64 / RUN)
-}
-
 #[test]
 fn carrying_the_step_cuts_rejections_at_10_ms_communication_steps() {
     // At rtol 1e-4, max_step 10 ms and the defaults (1 Hz; a row of the
@@ -260,8 +239,9 @@ fn carrying_the_step_cuts_rejections_at_10_ms_communication_steps() {
     // bounds: rejections below 0.5 of afresh (0.41 measured), evaluations
     // below 0.92 (0.87), accepted steps within 10 % (-0.2 %).
     let params = implicit(1e-4, 0.01);
-    let [acc_afresh, rej_afresh, ev_afresh] = cost_per_second(params, &Inputs::DEFAULT, false);
-    let [acc, rej, ev] = cost_per_second(params, &Inputs::DEFAULT, true);
+    let [acc_afresh, rej_afresh, ev_afresh] =
+        cost_per_second(params, &Inputs::DEFAULT, RUN, COMM, false);
+    let [acc, rej, ev] = cost_per_second(params, &Inputs::DEFAULT, RUN, COMM, true);
     println!(
         "ROS34PW2 10 ms, rtol 1e-4, per simulated s: afresh {acc_afresh} ({rej_afresh} rejected), \
          {ev_afresh} evaluations; carried {acc} ({rej}), {ev}"

@@ -26,6 +26,33 @@ pub fn fish(params: Params) -> Fish {
     Fish::new(params).expect("the test's parameters are valid")
 }
 
+/// Steps accepted and rejected and evaluations per simulated second of an
+/// adaptive integrator over `run` seconds of `comm`-second advances from
+/// rest with the tail on the reference (the step study's run), carrying
+/// the step proposal from one advance to the next (`carry`, what the fish
+/// does) or clearing it before each advance (each starts afresh at
+/// `max_step`, as before the carry).
+pub fn cost_per_second(
+    params: Params,
+    inputs: &Inputs,
+    run: f64,
+    comm: f64,
+    carry: bool,
+) -> [f64; 3] {
+    let mut f = fish(params);
+    f.place_tail_on_reference(inputs).expect("valid");
+    let before = f.evaluations();
+    for _ in 0..(run / comm).round() as usize {
+        if !carry {
+            f.restore_step_proposal(None).expect("none is valid");
+        }
+        f.advance(inputs, comm).expect("swims");
+    }
+    let (accepted, rejected) = f.adaptive_steps();
+    let evaluations = f.evaluations() - before;
+    [accepted, rejected, evaluations].map(|v| v as f64 / run)
+}
+
 /// Advances `fish` by `duration` with constant `inputs` in steps of `dt`
 /// (`dt` should divide `duration`), returning the outputs after each step.
 pub fn sample(fish: &mut Fish, inputs: &Inputs, duration: f64, dt: f64) -> Vec<Outputs> {
