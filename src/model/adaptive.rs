@@ -51,7 +51,7 @@
 //! the old 15 ms `max_step`, had found 8 % fewer attempted steps, then
 //! judged not worth a second thing to save with the state.)
 
-use super::integrator::{OdeSystem, advance_atomically};
+use super::integrator::OdeSystem;
 use super::step_control::{self, EmbeddedMethod, StepCounts};
 pub use super::step_control::{AdaptiveError, LANDING_SNAP, StepProposal, Tolerances};
 
@@ -172,12 +172,7 @@ impl Dopri5 {
         proposal: &mut StepProposal,
     ) -> Result<f64, AdaptiveError<S::Error>> {
         self.ensure_dim(y.len());
-        let mut start = std::mem::take(&mut self.start);
-        let result = advance_atomically(&mut start, t, y, h, |t_end, y| {
-            step_control::drive(self, sys, tol, t, t_end, y, proposal)
-        });
-        self.start = start;
-        result
+        step_control::advance(self, sys, tol, t, y, h, proposal)
     }
 }
 
@@ -255,6 +250,10 @@ impl<S: OdeSystem> EmbeddedMethod<S> for Dopri5 {
 
     fn counts_mut(&mut self) -> &mut StepCounts {
         &mut self.counts
+    }
+
+    fn start_mut(&mut self) -> &mut Vec<f64> {
+        &mut self.start
     }
 }
 

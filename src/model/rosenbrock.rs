@@ -64,7 +64,7 @@
 //! proposal saved by the caller along with the state and the time, an FMU
 //! state continues bit for bit.
 
-use super::integrator::{OdeSystem, advance_atomically};
+use super::integrator::OdeSystem;
 use super::linalg::{lu_in_place, lu_solve_in_place};
 use super::step_control::{
     self, AdaptiveError, EmbeddedMethod, StepCounts, StepProposal, Tolerances,
@@ -229,12 +229,7 @@ impl RosenbrockW {
         proposal: &mut StepProposal,
     ) -> Result<f64, AdaptiveError<S::Error>> {
         self.ensure_dim(y.len(), sys.jacobian_columns());
-        let mut start = std::mem::take(&mut self.start);
-        let result = advance_atomically(&mut start, t, y, h, |t_end, y| {
-            step_control::drive(self, sys, tol, t, t_end, y, proposal)
-        });
-        self.start = start;
-        result
+        step_control::advance(self, sys, tol, t, y, h, proposal)
     }
 }
 
@@ -370,6 +365,10 @@ impl<S: ColumnJacobian> EmbeddedMethod<S> for RosenbrockW {
 
     fn counts_mut(&mut self) -> &mut StepCounts {
         &mut self.counts
+    }
+
+    fn start_mut(&mut self) -> &mut Vec<f64> {
+        &mut self.start
     }
 }
 

@@ -38,7 +38,7 @@
 //! caller that passes `None` every time gets the calls' old behaviour of
 //! starting afresh at `h_max`.
 
-use super::integrator::OdeSystem;
+use super::integrator::{OdeSystem, advance_atomically};
 
 /// A step that would end within this fraction of itself before the end is
 /// stretched onto the end, so no sliver step follows (Hairer's DOPRI5 code
@@ -135,13 +135,37 @@ pub(super) trait EmbeddedMethod<S: OdeSystem> {
 
     /// The method's step counts.
     fn counts_mut(&mut self) -> &mut StepCounts;
+
+    /// The method's scratch copy of the state at the start of a call, to
+    /// undo a failed one ([`advance`]).
+    fn start_mut(&mut self) -> &mut Vec<f64>;
+}
+
+/// One call of an adaptive integrator: [`drive`] from `t` to exactly
+/// `t + h` from `proposal`, atomically (on `Err`, `y` and `proposal` are as
+/// they were); `h <= 0` or NaN does nothing. Returns `t + h`.
+pub(super) fn advance<S: OdeSystem, M: EmbeddedMethod<S>>(
+    method: &mut M,
+    sys: &mut S,
+    tol: &Tolerances,
+    t: f64,
+    y: &mut [f64],
+    h: f64,
+    proposal: &mut StepProposal,
+) -> Result<f64, AdaptiveError<S::Error>> {
+    let mut start = std::mem::take(method.start_mut());
+    let result = advance_atomically(&mut start, t, y, h, |t_end, y| {
+        drive(method, sys, tol, t, t_end, y, proposal)
+    });
+    *method.start_mut() = start;
+    result
 }
 
 /// Integrates from `t` to exactly `t_end` with `method`'s steps under the
 /// control of the module documentation, updating `y`; starts from
 /// `proposal` and, on success only, writes the proposal for the next call
 /// into it.
-pub(super) fn drive<S: OdeSystem, M: EmbeddedMethod<S>>(
+fn drive<S: OdeSystem, M: EmbeddedMethod<S>>(
     method: &mut M,
     sys: &mut S,
     tol: &Tolerances,
