@@ -14,7 +14,7 @@
 
 mod common;
 
-use common::{cost_per_second, fish, max_abs, sample};
+use common::{cost_per_second, fish, sample, step_study_errors};
 use fish::model::{Inputs, Outputs, Params};
 
 /// Communication step and run length of the study.
@@ -71,27 +71,10 @@ fn adaptive(tolerance: f64) -> Params {
 }
 
 /// Largest position error [m], largest joint-angle error [rad], and the
-/// largest thrust error relative to the reference's rms thrust.
+/// largest thrust error relative to the reference's rms thrust (the first
+/// three of the step study's errors).
 fn errors(run: &[Outputs], reference: &[Outputs]) -> (f64, f64, f64) {
-    let pos = max_abs(
-        run.iter()
-            .zip(reference)
-            .map(|(a, b)| (a.eta.fixed_rows::<3>(0) - b.eta.fixed_rows::<3>(0)).norm()),
-    );
-    let joint = max_abs(run.iter().zip(reference).flat_map(|(a, b)| {
-        a.joints
-            .iter()
-            .zip(&b.joints)
-            .map(|(x, y)| x.theta - y.theta)
-            .collect::<Vec<_>>()
-    }));
-    let rms =
-        (reference.iter().map(|o| o.thrust().powi(2)).sum::<f64>() / reference.len() as f64).sqrt();
-    let thrust = max_abs(
-        run.iter()
-            .zip(reference)
-            .map(|(a, b)| a.thrust() - b.thrust()),
-    ) / rms;
+    let [pos, joint, thrust, ..] = step_study_errors(run, reference);
     (pos, joint, thrust)
 }
 

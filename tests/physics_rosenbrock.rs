@@ -15,7 +15,7 @@
 
 mod common;
 
-use common::{cost_per_second, fish, max_abs, mean, sample};
+use common::{cost_per_second, fish, sample, step_study_errors as errors};
 use fish::model::{Inputs, Outputs, Params};
 
 /// Communication step and run length (those of the step study).
@@ -53,42 +53,6 @@ fn implicit(tolerance: f64, max_step: f64) -> Params {
         implicit_servos: true,
         ..Params::DEFAULT
     }
-}
-
-/// The step study's errors against `reference`: largest position error
-/// [m], largest joint-angle error [rad], largest thrust error relative to
-/// the reference's rms thrust, and the relative errors of the mean speed
-/// and of the mean electrical power over the run.
-fn errors(run: &[Outputs], reference: &[Outputs]) -> [f64; 5] {
-    let pos = max_abs(
-        run.iter()
-            .zip(reference)
-            .map(|(a, b)| (a.eta.fixed_rows::<3>(0) - b.eta.fixed_rows::<3>(0)).norm()),
-    );
-    let joint = max_abs(run.iter().zip(reference).flat_map(|(a, b)| {
-        a.joints
-            .iter()
-            .zip(&b.joints)
-            .map(|(x, y)| x.theta - y.theta)
-            .collect::<Vec<_>>()
-    }));
-    let rms =
-        (reference.iter().map(|o| o.thrust().powi(2)).sum::<f64>() / reference.len() as f64).sqrt();
-    let thrust = max_abs(
-        run.iter()
-            .zip(reference)
-            .map(|(a, b)| a.thrust() - b.thrust()),
-    ) / rms;
-    let rel = |f: fn(&Outputs) -> f64| {
-        (mean(run.iter().map(f)) / mean(reference.iter().map(f)) - 1.0).abs()
-    };
-    [
-        pos,
-        joint,
-        thrust,
-        rel(|o| o.speed),
-        rel(|o| o.electrical_power),
-    ]
 }
 
 #[test]

@@ -53,6 +53,43 @@ pub fn cost_per_second(
     [accepted, rejected, evaluations].map(|v| v as f64 / run)
 }
 
+/// The step study's errors of `run` against `reference` (BENCHMARKS.md,
+/// section 5), sampled at the same instants: largest position error
+/// [m], largest joint-angle error [rad], largest thrust error relative to
+/// the reference's rms thrust, and the relative errors of the mean speed
+/// and of the mean electrical power over the run.
+pub fn step_study_errors(run: &[Outputs], reference: &[Outputs]) -> [f64; 5] {
+    let pos = max_abs(
+        run.iter()
+            .zip(reference)
+            .map(|(a, b)| (a.eta.fixed_rows::<3>(0) - b.eta.fixed_rows::<3>(0)).norm()),
+    );
+    let joint = max_abs(run.iter().zip(reference).flat_map(|(a, b)| {
+        a.joints
+            .iter()
+            .zip(&b.joints)
+            .map(|(x, y)| x.theta - y.theta)
+            .collect::<Vec<_>>()
+    }));
+    let rms =
+        (reference.iter().map(|o| o.thrust().powi(2)).sum::<f64>() / reference.len() as f64).sqrt();
+    let thrust = max_abs(
+        run.iter()
+            .zip(reference)
+            .map(|(a, b)| a.thrust() - b.thrust()),
+    ) / rms;
+    let rel = |f: fn(&Outputs) -> f64| {
+        (mean(run.iter().map(f)) / mean(reference.iter().map(f)) - 1.0).abs()
+    };
+    [
+        pos,
+        joint,
+        thrust,
+        rel(|o| o.speed),
+        rel(|o| o.electrical_power),
+    ]
+}
+
 /// Advances `fish` by `duration` with constant `inputs` in steps of `dt`
 /// (`dt` should divide `duration`), returning the outputs after each step.
 pub fn sample(fish: &mut Fish, inputs: &Inputs, duration: f64, dt: f64) -> Vec<Outputs> {
