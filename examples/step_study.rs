@@ -15,7 +15,8 @@
 //!
 //! The settings: RK4 at 1 to 10 ms; DOPRI5 (`tolerance`) at its default
 //! `max_step` of 3 ms and at 10 ms; the linearly implicit Rosenbrock-W
-//! method (`implicit_servos`) at `max_step` 10 ms. Besides the errors, each
+//! method (`implicit_servos`) and the order-8 Dormand-Prince 8(5,3)
+//! (`high_order`) at `max_step` 10 ms. Besides the errors, each
 //! row gives the derivative evaluations per simulated second (the
 //! deterministic cost, output refreshes included).
 //!
@@ -23,6 +24,11 @@
 //! Markdown table: every setting, or only those whose label contains
 //! SUBSTRING (e.g. `ROW`; RK4 at 1 ms is always printed, for comparison).
 //! `STEP_STUDY_RUNS=1` times one run per setting instead of three.
+//! `STEP_STUDY_NO_CROSS_FLOW=1` sets the head's cross-flow and the tail's
+//! drag coefficients to zero at every point, reference included: the
+//! quadratic drag's sign changes are then gone from the right-hand side,
+//! which shows what they cost the high-order integrators (BENCHMARKS.md,
+//! section 5, "The order-8 integrator").
 
 use fish::model::{Fish, Inputs, Params};
 use std::time::Instant;
@@ -175,6 +181,19 @@ fn main() {
             }),
         ));
     }
+    // The order-8 Dormand-Prince 8(5,3) (`high_order`) at max_step 10 ms.
+    for tol in [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10] {
+        cases.push((
+            format!("DP8 tol {tol:e}"),
+            Box::new(move |p| Params {
+                internal_step: 0.01,
+                tolerance: tol,
+                max_step: 0.01,
+                high_order: true,
+                ..p
+            }),
+        ));
+    }
     // `step_study [substring]`: only the cases whose label contains it
     // (RK4 1 ms is always run, for comparison); STEP_STUDY_RUNS timing runs
     // per case (3 unless set).
@@ -194,6 +213,15 @@ fn main() {
         let base = Params {
             ideal_servo: ideal,
             ..Params::DEFAULT
+        };
+        let base = if std::env::var_os("STEP_STUDY_NO_CROSS_FLOW").is_some() {
+            Params {
+                head_cross_flow_coefficient: 0.0,
+                tail_drag_coefficient: 0.0,
+                ..base
+            }
+        } else {
+            base
         };
         let reference = run(
             Params {

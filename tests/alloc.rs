@@ -135,18 +135,19 @@ fn callbacks() -> fmi2CallbackFunctions {
 /// Instantiates, sets up and initializes a fish at t = 0 (the strings are
 /// made before, so that only the FMU's own allocations are in `f`).
 fn instantiate_and_init(name: &CString, g: &CString, cb: &fmi2CallbackFunctions) -> fmi2Component {
-    instantiate_with_tolerance(name, g, cb, 0.0, false)
+    instantiate_with_tolerance(name, g, cb, 0.0, None)
 }
 
 /// As [`instantiate_and_init`], with the parameter `tolerance` set (0: the
-/// default fixed-step RK4; > 0: the adaptive integrator, the linearly
-/// implicit one with `implicit`).
+/// default fixed-step RK4; > 0: the adaptive integrator DOPRI5, or the one
+/// the boolean parameter `select` names: ROS34PW2 with `implicit_servos`,
+/// DOP853 with `high_order`).
 fn instantiate_with_tolerance(
     name: &CString,
     g: &CString,
     cb: &fmi2CallbackFunctions,
     tolerance: f64,
-    implicit: bool,
+    select: Option<fish::table::Var>,
 ) -> fmi2Component {
     // SAFETY: valid strings and callbacks; then a live instance in the
     // standard's call sequence.
@@ -163,9 +164,10 @@ fn instantiate_with_tolerance(
         assert!(!c.is_null());
         let vr = fish::table::Var::Tolerance.vr();
         assert_eq!(fmi2SetReal(c, &vr, 1, &tolerance), OK);
-        let vr = fish::table::Var::ImplicitServos.vr();
-        let on = implicit as fmi2Boolean;
-        assert_eq!(fmi2SetBoolean(c, &vr, 1, &on), OK);
+        if let Some(var) = select {
+            let (vr, on) = (var.vr(), fmi2True as fmi2Boolean);
+            assert_eq!(fmi2SetBoolean(c, &vr, 1, &on), OK);
+        }
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(fmi2EnterInitializationMode(c), OK);
         assert_eq!(fmi2ExitInitializationMode(c), OK);
@@ -185,10 +187,10 @@ fn strings() -> (CString, CString) {
 const STATE_LEN: usize = 12 + 2 * 2 + 1;
 
 /// `fmi2DoStep` of `h` seconds after 10 warm-up steps, 100 steps counted.
-fn do_step_heap(h: f64, tolerance: f64, implicit: bool) -> Heap {
+fn do_step_heap(h: f64, tolerance: f64, select: Option<fish::table::Var>) -> Heap {
     let (name, g) = strings();
     let cb = callbacks();
-    let c = instantiate_with_tolerance(&name, &g, &cb, tolerance, implicit);
+    let c = instantiate_with_tolerance(&name, &g, &cb, tolerance, select);
     let mut t = 0.0;
     let step = |t: &mut f64| {
         // SAFETY: a live, initialized instance.
@@ -216,20 +218,23 @@ const STEPS: usize = 100;
 fn do_step_allocates_nothing_after_warm_up() {
     // 10 ms (10 internal steps) and 1 ms (one internal step) communication
     // steps, with RK4 and with the adaptive integrators (Dormand-Prince
-    // and the linearly implicit one): the model's scratch, the
-    // integrators' stages and the layer's buffers are all allocated at
-    // instantiation.
-    for (h, tolerance, implicit) in [
-        (0.01, 0.0, false),
-        (0.001, 0.0, false),
-        (0.01, 1e-6, false),
-        (0.001, 1e-6, false),
-        (0.01, 1e-6, true),
-        (0.001, 1e-6, true),
+    // 5(4), the linearly implicit one and Dormand-Prince 8(5,3)): the
+    // model's scratch, the integrators' stages and the layer's buffers are
+    // all allocated at instantiation.
+    use fish::table::Var::{HighOrder, ImplicitServos};
+    for (h, tolerance, select) in [
+        (0.01, 0.0, None),
+        (0.001, 0.0, None),
+        (0.01, 1e-6, None),
+        (0.001, 1e-6, None),
+        (0.01, 1e-6, Some(ImplicitServos)),
+        (0.001, 1e-6, Some(ImplicitServos)),
+        (0.01, 1e-6, Some(HighOrder)),
+        (0.001, 1e-6, Some(HighOrder)),
     ] {
-        let heap = do_step_heap(h, tolerance, implicit);
+        let heap = do_step_heap(h, tolerance, select);
         println!(
-            "fmi2DoStep of {h} s, tolerance {tolerance}, implicit {implicit}: {} allocations, \
+            "fmi2DoStep of {h} s, tolerance {tolerance}, integrator {select:?}: {} allocations, \
              {} bytes over {STEPS} steps (first sizes {:?})",
             heap.allocs, heap.allocated, heap.sizes
         );

@@ -430,17 +430,17 @@ fn absent_optional_times_with_stray_bits_are_refused() {
 
 /// An instance stepping 10 ms at a time with an adaptive integrator
 /// (rtol 1e-5, `max_step` 10 ms: a setting of examples/step_study.rs),
-/// DOPRI5 or, with `implicit`, ROS34PW2, after 0.3 s.
-fn adaptive_fish(implicit: bool) -> Fmu {
+/// DOPRI5, or the one the boolean parameter `select` names (ROS34PW2 with
+/// `implicit_servos`, DOP853 with `high_order`), after 0.3 s.
+fn adaptive_fish(select: Option<Var>) -> Fmu {
     let f = Fmu::new("fish");
     assert_eq!(
         f.set_real(&[Var::Tolerance.vr(), Var::MaxStep.vr()], &[1e-5, 0.01]),
         OK
     );
-    assert_eq!(
-        f.set_boolean(&[Var::ImplicitServos.vr()], &[i32::from(implicit)]),
-        OK
-    );
+    if let Some(var) = select {
+        assert_eq!(f.set_boolean(&[var.vr()], &[1]), OK);
+    }
     f.init(0.0);
     for k in 0..30 {
         assert_eq!(f.step(k as f64 * 0.01, 0.01), OK);
@@ -466,13 +466,14 @@ fn continue_bits(f: &Fmu) -> Vec<u64> {
 /// The step an adaptive integrator carries from one fmi2DoStep to the next
 /// is part of the FMU state (src/slave.rs, version 4: the last 9 bytes of
 /// the payload, a flag and the step): a state saved and restored in another
-/// instance continues bit for bit, with DOPRI5 and with ROS34PW2, and the
+/// instance continues bit for bit, with DOPRI5, ROS34PW2 and DOP853, and the
 /// proposal in it matters (another valid proposal continues differently).
 /// A proposal that is not finite or negative, or a bad flag, is refused.
 #[test]
 fn an_adaptive_integrators_state_continues_bit_for_bit() {
-    for implicit in [false, true] {
-        let a = adaptive_fish(implicit);
+    for select in [None, Some(Var::ImplicitServos), Some(Var::HighOrder)] {
+        let implicit = format!("{select:?}");
+        let a = adaptive_fish(select);
         let saved = a.state().bytes;
         let expected = continue_bits(&a);
         let b = Fmu::new("fish");

@@ -255,6 +255,52 @@ def test_adaptive_integrator_agrees_with_rk4_and_restores_bit_identically(md, un
         s.freeInstance()
 
 
+def test_the_order_8_integrator_is_selected_and_within_its_measured_errors(
+        md, unzipped, vr):
+    # high_order = true with tolerance > 0 selects DOP853. From the FMU's
+    # start (at rest, the tail straight: the servos' start-up transient
+    # saturates them) RK4 at 1 ms is itself 1.6e-7 m off RK4 at 0.1 ms in x
+    # after 2 s, DOP853 at rtol 1e-6 and max_step 10 ms 5.7e-9 m (the
+    # model's Fish, 200 steps of 10 ms); with the tail started on its
+    # reference the step study has RK4 within 5.1e-9 m, 2.1e-7 rad and
+    # 8.2e-5 of the rms thrust (about 3.7e-5 N), DOP853 within 3.3e-9 m,
+    # 1.4e-9 rad and 1.0e-6 (tests/physics_high_order.rs). Measured here
+    # against RK4 after 2 s: 1.7e-7 m in x, 3.5e-10 rad, 4.3e-8 N; asserted
+    # with a margin of 2 to 30: 4e-7 m, 1e-8 rad, 1e-6 N.
+    rk4 = new_slave(md, unzipped, "rk4")
+    start(rk4)
+    a = run(rk4, vr, 2.0)
+    dp8 = new_slave(md, unzipped, "dop853")
+    dp8.setupExperiment(startTime=0.0)
+    dp8.setReal([vr["tolerance"], vr["max_step"]], [1e-6, 0.01])
+    dp8.setBoolean([vr["high_order"]], [True])
+    dp8.enterInitializationMode()
+    dp8.exitInitializationMode()
+    b = run(dp8, vr, 2.0)
+    for name, x, y, tol in zip(["x", "y", "theta1", "theta2", "thrust"],
+                               [a[0], a[1], a[5], a[6], a[4]],
+                               [b[0], b[1], b[5], b[6], b[4]],
+                               [4e-7, 4e-7, 1e-8, 1e-8, 1e-6]):
+        assert abs(x - y) < tol, (name, x, y)
+    assert b != a  # a different integrator, not the same code path
+    state = dp8.getFMUstate()
+    first = run(dp8, vr, 0.5, t=2.0)
+    dp8.setFMUstate(state)
+    assert run(dp8, vr, 0.5, t=2.0) == first
+    dp8.freeFMUstate(state)
+    # With implicit_servos as well, two integrators are asked for: refused
+    # with a message, at the end of initialization.
+    both = new_slave(md, unzipped, "both")
+    both.setupExperiment(startTime=0.0)
+    both.setReal([vr["tolerance"]], [1e-6])
+    both.setBoolean([vr["high_order"], vr["implicit_servos"]], [True, True])
+    both.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        both.exitInitializationMode()
+    for s in (rk4, dp8, both):
+        s.freeInstance()
+
+
 def test_the_linearly_implicit_integrator_is_selected_and_within_its_measured_errors(
         md, unzipped, vr):
     # implicit_servos = true with tolerance > 0 selects ROS34PW2; with

@@ -58,6 +58,7 @@ use super::adaptive::{AdaptiveError, Dopri5, StepProposal};
 use super::body::Body;
 use super::clock::Clock;
 use super::command::{self, CommandHold};
+use super::dop853::Dop853;
 use super::dynamics::{Dynamics, joint_references};
 use super::integrator::{OdeSystem, Rk4};
 use super::jacobian::{self, Tangent};
@@ -85,6 +86,7 @@ pub struct Fish {
     rk4: Rk4,
     dopri: Dopri5,
     rosenbrock: RosenbrockW,
+    dop853: Dop853,
     ws: Workspace,
     outputs: Outputs,
     /// dy/dt of the output refresh, before it is kept in the outputs.
@@ -126,6 +128,7 @@ impl Fish {
             rk4: Rk4::new(layout.len()),
             dopri: Dopri5::new(layout.len()),
             rosenbrock: RosenbrockW::new(layout.len(), n),
+            dop853: Dop853::new(layout.len()),
             ws: Workspace::new(n),
             outputs: Outputs {
                 joints: vec![JointOutput::default(); n],
@@ -262,7 +265,8 @@ impl Fish {
     pub fn adaptive_steps(&self) -> (u64, u64) {
         let (a, r) = self.dopri.counts();
         let (a_w, r_w) = self.rosenbrock.counts();
-        (a + a_w, r + r_w)
+        let (a_8, r_8) = self.dop853.counts();
+        (a + a_w + a_8, r + r_w + r_8)
     }
 
     /// Derivative evaluations computed so far (those the memo answered do
@@ -565,6 +569,17 @@ impl Fish {
                     &mut self.step_proposal,
                 )
                 .map_err(adaptive_error),
+            Plan::HighOrder(tol) => self
+                .dop853
+                .advance_from(
+                    &mut sys,
+                    &tol,
+                    t,
+                    &mut self.state,
+                    h,
+                    &mut self.step_proposal,
+                )
+                .map_err(adaptive_error),
             Plan::FixedStep { dt } => self.rk4.advance(
                 &mut sys,
                 self.clock.grid_origin(),
@@ -619,7 +634,7 @@ impl Fish {
             };
             if end > t {
                 let segment = match plan {
-                    Plan::Adaptive(_) | Plan::LinearlyImplicit(_) => {
+                    Plan::Adaptive(_) | Plan::LinearlyImplicit(_) | Plan::HighOrder(_) => {
                         step_policy::plan(&self.body.params, end - t).map_err(|refused| {
                             ModelError::StepTooLong {
                                 step: end - t,

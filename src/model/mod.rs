@@ -7,6 +7,7 @@ mod assembly;
 mod body;
 pub mod clock;
 pub mod command;
+pub mod dop853;
 pub mod drag;
 mod dynamics;
 pub mod error;

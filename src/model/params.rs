@@ -111,6 +111,11 @@ pub struct Params {
     /// so `max_step` (which it also obeys) need not stay below DOPRI5's
     /// 3.1 ms limit. Unused when `tolerance` = 0. Default false.
     pub implicit_servos: bool,
+    /// With `tolerance` > 0 (and `implicit_servos` false): integrate with
+    /// the explicit Dormand-Prince 8(5,3) method DOP853
+    /// (src/model/dop853.rs), of order 8, instead of Dormand-Prince 5(4).
+    /// Unused when `tolerance` = 0. Default false.
+    pub high_order: bool,
 }
 
 impl Params {
@@ -144,6 +149,7 @@ impl Params {
         tolerance: 0.0,
         max_step: 0.003,
         implicit_servos: false,
+        high_order: false,
     };
 }
 

@@ -79,6 +79,9 @@ pub enum Plan {
     /// The adaptive linearly implicit Rosenbrock-W integrator
     /// (`implicit_servos`) with these tolerances and this budget.
     LinearlyImplicit(Tolerances),
+    /// The adaptive Dormand-Prince 8(5,3) integrator (`high_order`) with
+    /// these tolerances and this budget.
+    HighOrder(Tolerances),
 }
 
 /// An advance too long for one call; the longest one allowed \[s\].
@@ -109,6 +112,8 @@ pub fn plan(params: &Params, h: f64) -> Result<Plan, TooLong> {
         };
         Ok(if params.implicit_servos {
             Plan::LinearlyImplicit(tol)
+        } else if params.high_order {
+            Plan::HighOrder(tol)
         } else {
             Plan::Adaptive(tol)
         })

@@ -103,6 +103,15 @@ impl Params {
                 "the friction smoothing rate must be > 0".into(),
             ));
         }
+        // Each of the two selects the adaptive integrator: both at once
+        // would leave one of them silently unused.
+        if self.implicit_servos && self.high_order {
+            return Err(ModelError::InvalidParameter(
+                "implicit_servos and high_order each select an adaptive integrator \
+                 (ROS34PW2 and DOP853): set at most one of them"
+                    .into(),
+            ));
+        }
         Ok(())
     }
 }
