@@ -15,7 +15,8 @@ and that small model. The two FMUs are timed in alternating blocks of
 medians over ``--reps`` blocks. With ``--get`` each step also reads the
 fish's pose (6 Reals with one getReal), as a controller loop would. With
 ``--set tolerance=1e-6`` (repeatable) fish.fmu's parameters are set before
-initialization, e.g. to time the adaptive integrator.
+initialization, e.g. to time the adaptive integrator (a Boolean parameter
+is set true by a non-zero value: ``--set high_order=1``).
 
 With ``--simulate`` the same comparison runs through ``fmpy.simulate_fmu``,
 fmpy's whole simulation loop (input handling, doStep, recording every
@@ -55,8 +56,12 @@ def open_slave(path: Path, name: str, parameters: dict[str, float]):
                       modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
     slave.instantiate()
     vrs = {v.name: v.valueReference for v in md.modelVariables}
+    types = {v.name: v.type for v in md.modelVariables}
     for key, value in parameters.items():
-        slave.setReal([vrs[key]], [value])
+        if types[key] == "Boolean":
+            slave.setBoolean([vrs[key]], [value != 0])
+        else:
+            slave.setReal([vrs[key]], [value])
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
     slave.exitInitializationMode()
