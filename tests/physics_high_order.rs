@@ -66,7 +66,8 @@ fn at_the_defaults_within_rk4_at_one_millisecond_for_about_half_its_evaluations(
     // 1 ms (4 000 evaluations per simulated second): 5.1e-9 m, 2.1e-7 rad,
     // 8.2e-5 of the rms thrust, 3.9e-8 (mean speed), 5.3e-8 (mean power).
     // DOP853 at rtol 1e-6: 3.3e-9 m, 1.4e-9 rad, 1.0e-6, 2.2e-8, 4.4e-10,
-    // with 2 150 evaluations per second (159 steps, 22 of them rejected).
+    // with 2 150 evaluations per second (159 accepted and 22 rejected
+    // steps per second).
     // Asserted: every error at most RK4's (computed here from the test's
     // own RK4 run), and at most 0.6 of its evaluations.
     let inputs = Inputs::DEFAULT;

@@ -26,18 +26,24 @@
 //!
 //! # Why an order-8 method here
 //!
-//! With ideal servos the fish's right-hand side is smooth and periodic, and
-//! a communication step of 10 ms is 0.06 to 0.18 rad of the tail beat's
-//! phase at 1 to 2.8 Hz: at such steps the error of a method of order p
-//! falls as (omega h)^p, so order 8 reaches at one step per communication
-//! step what DOPRI5 reaches only with several. With the servos, the friction
-//! band and the saturation switches still need short steps (BENCHMARKS.md,
-//! section 5), whatever the order.
+//! Where the right-hand side is smooth, a communication step of 10 ms is
+//! 0.06 to 0.18 rad of the tail beat's phase at 1 to 2.8 Hz, and the error
+//! of a method of order p falls as (omega h)^p: order 8 reaches at one step
+//! per communication step what DOPRI5 needs several for. The fish's
+//! right-hand side is not smooth everywhere, and that is what limits this
+//! method (BENCHMARKS.md, section 5, "The order-8 integrator"): the
+//! quadratic cross-flow drag |w| w at the tail's quadrature points has a
+//! jump in its second derivative where w changes sign, across which any
+//! Runge-Kutta step's local error is O(h^3) whatever its order (with ideal
+//! servos, 140x RK4-at-1-ms's position error at one 10 ms step per
+//! communication step; 20x less than RK4's with that drag set to zero), and
+//! the servos' friction band and saturation switches need short steps.
 //!
 //! # Evaluations
 //!
 //! An accepted step costs 12 evaluations, a rejected one 11: the derivative
-//! at the new point (the next step's k_1, "first same as last") is computed
+//! at the new point (the next step's k_1; unlike DOPRI5's, no stage of the
+//! step is evaluated there, so it is an evaluation of its own) is computed
 //! only when the next step begins, since a rejected step does not need it.
 //! A call computes k_1 at its start, so the
 //! derivative at the end of a call is left to the caller: the fish's output
@@ -226,7 +232,8 @@ pub struct Dop853 {
     /// The state at the start of [`Dop853::advance`], restored on error.
     start: Vec<f64>,
     /// Whether k_1 must be computed at the current point before the next
-    /// attempt (after an accepted step: first same as last, deferred).
+    /// attempt (after an accepted step: the derivative at the new point,
+    /// deferred until it is needed).
     k1_stale: bool,
     /// Accepted and rejected steps since creation (for studies and tests).
     counts: StepCounts,
@@ -518,6 +525,26 @@ mod tests {
         assert_eq!(m.counts(), (3, 0));
         assert_eq!(sys.evals, 36);
         assert!((y[0] - (-0.3f64).exp()).abs() < 1e-10, "{}", y[0]);
+    }
+
+    #[test]
+    fn a_call_of_many_steps_costs_eleven_per_attempt_and_one_per_acceptance() {
+        // One call over 1 s of y' = -1000 y with rejections: k_1 once at
+        // the start, 11 stages per attempted step, and k_1 at the new point
+        // before every attempt that follows an accepted step: 1 + 11
+        // (accepted + rejected) + (accepted - 1) evaluations.
+        let mut m = Dop853::new(1);
+        let mut y = [1.0];
+        let mut sys = Decay {
+            lambda: -1000.0,
+            evals: 0,
+        };
+        m.advance(&mut sys, &tol(1e-8, 1.0), 0.0, &mut y, 1.0)
+            .unwrap();
+        let (accepted, rejected) = m.counts();
+        assert!(rejected > 0 && accepted > 10, "{accepted}, {rejected}");
+        let expected = 11 * (accepted + rejected) + accepted;
+        assert_eq!(sys.evals as u64, expected, "{accepted}, {rejected}");
     }
 
     #[test]

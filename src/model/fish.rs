@@ -1,8 +1,9 @@
 //! The whole fish: the Fossen head as a 6-DOF floating base, the n-link tail
 //! by Kane's method, fully coupled, with Lighthill's reactive forces, drag,
 //! hydrostatics and the servos; integrated by RK4 on a fixed time grid
-//! (`tolerance` = 0) or by an adaptive integrator (Dormand-Prince 5(4), or
-//! the linearly implicit ROS34PW2 with `implicit_servos`), whose step
+//! (`tolerance` = 0) or by an adaptive integrator (Dormand-Prince 5(4), the
+//! linearly implicit ROS34PW2 with `implicit_servos`, or Dormand-Prince
+//! 8(5,3) with `high_order`), whose step
 //! controller's proposal is carried from one advance to the next as part of
 //! the fish's state ([`Fish::step_proposal`]).
 //!

@@ -1,6 +1,7 @@
-//! The step-size control both adaptive integrators share: Dormand-Prince
-//! 5(4) ([`Dopri5`](super::adaptive::Dopri5)) and the linearly implicit
-//! ROS34PW2 ([`RosenbrockW`](super::rosenbrock::RosenbrockW)).
+//! The step-size control the adaptive integrators share: Dormand-Prince
+//! 5(4) ([`Dopri5`](super::adaptive::Dopri5)), the linearly implicit
+//! ROS34PW2 ([`RosenbrockW`](super::rosenbrock::RosenbrockW)) and
+//! Dormand-Prince 8(5,3) ([`Dop853`](super::dop853::Dop853)).
 //!
 //! A step of size h from t is attempted by the method, which returns the
 //! scaled norm ||err|| of its embedded error estimate (HNW eq. II.4.11). It
@@ -11,7 +12,8 @@
 //! ```
 //!
 //! with q + 1 the order of the error estimate's leading term (5 for
-//! DOPRI5, 3 for ROS34PW2), fac_min = 0.2, fac_max = 5, no growth right
+//! DOPRI5, 3 for ROS34PW2, 8 for DOP853's combined norm), fac_min = 0.2,
+//! fac_max = 5 (HNW's DOP853 code uses 1/3 and 6), no growth right
 //! after a rejection, and h never above `h_max` (Hairer, Norsett and
 //! Wanner, *Solving Ordinary Differential Equations I*, 2nd ed., eq.
 //! II.4.13). A rejected step shrinks by the same factor, capped at 1 (by

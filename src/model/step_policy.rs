@@ -1,7 +1,7 @@
 //! How far one advance may go, and how tightly the adaptive integrator
 //! works: its tolerances and its step budget. One call, [`plan`], decides
 //! before any work whether an advance is taken and with which integrator;
-//! both integrators go through it, and the FMU maps its refusal to
+//! every integrator goes through it, and the FMU maps its refusal to
 //! fmi2Discard.
 
 use super::adaptive::Tolerances;
