@@ -429,6 +429,20 @@ mod tests {
         }
     }
 
+    /// One call over 1 s of y' = -1000 y from 1 at `rtol` (h_max 1 s): the
+    /// integrator, y(1) and the evaluations.
+    fn stiff_decay_over_one_second(rtol: f64) -> (Dop853, f64, usize) {
+        let mut m = Dop853::new(1);
+        let mut y = [1.0];
+        let mut sys = Decay {
+            lambda: -1000.0,
+            evals: 0,
+        };
+        m.advance(&mut sys, &tol(rtol, 1.0), 0.0, &mut y, 1.0)
+            .unwrap();
+        (m, y[0], sys.evals)
+    }
+
     /// sum_i w_i c_i^(k-1).
     fn moment(w: &[f64], k: i32) -> f64 {
         w.iter()
@@ -533,18 +547,11 @@ mod tests {
         // the start, 11 stages per attempted step, and k_1 at the new point
         // before every attempt that follows an accepted step: 1 + 11
         // (accepted + rejected) + (accepted - 1) evaluations.
-        let mut m = Dop853::new(1);
-        let mut y = [1.0];
-        let mut sys = Decay {
-            lambda: -1000.0,
-            evals: 0,
-        };
-        m.advance(&mut sys, &tol(1e-8, 1.0), 0.0, &mut y, 1.0)
-            .unwrap();
+        let (m, _, evals) = stiff_decay_over_one_second(1e-8);
         let (accepted, rejected) = m.counts();
         assert!(rejected > 0 && accepted > 10, "{accepted}, {rejected}");
         let expected = 11 * (accepted + rejected) + accepted;
-        assert_eq!(sys.evals as u64, expected, "{accepted}, {rejected}");
+        assert_eq!(evals as u64, expected, "{accepted}, {rejected}");
     }
 
     #[test]
@@ -553,15 +560,8 @@ mod tests {
         // inside the stability region (about 6 on the negative real axis),
         // so over 1 s the solution decays as it must, at a cost of about
         // 1000 / 6 steps per second, not less.
-        let mut m = Dop853::new(1);
-        let mut y = [1.0];
-        let mut sys = Decay {
-            lambda: -1000.0,
-            evals: 0,
-        };
-        m.advance(&mut sys, &tol(1e-6, 1.0), 0.0, &mut y, 1.0)
-            .unwrap();
-        assert!(y[0].abs() < 1e-6, "{}", y[0]);
+        let (m, y, _) = stiff_decay_over_one_second(1e-6);
+        assert!(y.abs() < 1e-6, "{y}");
         let (accepted, _) = m.counts();
         assert!((100..1000).contains(&accepted), "{accepted}");
     }
