@@ -194,6 +194,19 @@ fn main() {
             }),
         ));
     }
+    // DOP853 with shorter steps (the drag's sign changes, BENCHMARKS.md).
+    for max_step in [5e-3, 2e-3, 1e-3] {
+        cases.push((
+            format!("DP8 {} ms tol 1e-10", max_step * 1e3),
+            Box::new(move |p| Params {
+                internal_step: 0.01,
+                tolerance: 1e-10,
+                max_step,
+                high_order: true,
+                ..p
+            }),
+        ));
+    }
     // `step_study [substring]`: only the cases whose label contains it
     // (RK4 1 ms is always run, for comparison); STEP_STUDY_RUNS timing runs
     // per case (3 unless set).
