@@ -61,39 +61,34 @@ pub(super) fn solve_spd<S: Real>(
 /// `l_ij = (m_ij - sum_{k<j} l_ik l_jk) / l_jj`; then forward substitution
 /// `y_i = (b_i - sum_{k<i} l_ik y_k) / l_ii` and back substitution
 /// `x_i = (y_i - sum_{k>i} l_ki x_k) / l_ii`. About D^3/3 + 2 D^2 flops and
-/// D square roots; no allocation.
+/// D square roots; no allocation. D is at most 10.
 fn cholesky_solve_fixed<S: Real, const D: usize>(m: &[S], b: &[S], x: &mut [S]) -> bool {
+    const { assert!(D <= 10, "one `factor_column` call per column, 10 at most") };
     if m.len() != D * D || b.len() != D || x.len() != D {
         return false;
     }
     // l[c][r]: column-major like `m`; only r >= c is used.
     let mut l = [[S::zero(); D]; D];
-    for (c, col) in l.iter_mut().enumerate() {
-        col.copy_from_slice(&m[c * D..(c + 1) * D]);
+    for (col, src) in l.iter_mut().zip(m.chunks_exact(D)) {
+        col.copy_from_slice(src);
     }
     let mut inv_diag = [S::zero(); D];
-    for j in 0..D {
-        // Columns 0..j are final; column j is being computed.
-        let (done, rest) = l.split_at_mut(j);
-        let col_j = &mut rest[0];
-        let mut pivot = col_j[j];
-        for col in done.iter() {
-            pivot -= col[j] * col[j];
-        }
-        if pivot.re().is_nan() || pivot.re() <= 0.0 {
-            return false;
-        }
-        let l_jj = pivot.sqrt();
-        col_j[j] = l_jj;
-        let inv = S::one() / l_jj;
-        inv_diag[j] = inv;
-        for i in (j + 1)..D {
-            let mut v = col_j[i];
-            for col in done.iter() {
-                v -= col[i] * col[j];
-            }
-            col_j[i] = v * inv;
-        }
+    // One call per column with its index a constant: every loop of a column
+    // then has constant bounds and the compiler unrolls the factorization
+    // completely (as one loop over j it kept the short inner loops, at more
+    // than twice the instructions). Columns from D on do nothing.
+    let factored = factor_column::<S, D, 0>(&mut l, &mut inv_diag)
+        && factor_column::<S, D, 1>(&mut l, &mut inv_diag)
+        && factor_column::<S, D, 2>(&mut l, &mut inv_diag)
+        && factor_column::<S, D, 3>(&mut l, &mut inv_diag)
+        && factor_column::<S, D, 4>(&mut l, &mut inv_diag)
+        && factor_column::<S, D, 5>(&mut l, &mut inv_diag)
+        && factor_column::<S, D, 6>(&mut l, &mut inv_diag)
+        && factor_column::<S, D, 7>(&mut l, &mut inv_diag)
+        && factor_column::<S, D, 8>(&mut l, &mut inv_diag)
+        && factor_column::<S, D, 9>(&mut l, &mut inv_diag);
+    if !factored {
+        return false;
     }
     let mut y = [S::zero(); D];
     for i in 0..D {
@@ -111,6 +106,41 @@ fn cholesky_solve_fixed<S: Real, const D: usize>(m: &[S], b: &[S], x: &mut [S]) 
         y[i] = v * inv_diag[i];
     }
     x.copy_from_slice(&y);
+    true
+}
+
+/// Column J of [`cholesky_solve_fixed`]'s factor, columns 0..J being final:
+/// `l_JJ = sqrt(m_JJ - sum_{k<J} l_Jk^2)`, `1 / l_JJ` into `inv_diag[J]` and
+/// `l_iJ = (m_iJ - sum_{k<J} l_ik l_Jk) / l_JJ` for i > J. False if the
+/// pivot is <= 0 or NaN; nothing to do (true) for J >= D.
+#[inline(always)]
+fn factor_column<S: Real, const D: usize, const J: usize>(
+    l: &mut [[S; D]; D],
+    inv_diag: &mut [S; D],
+) -> bool {
+    if J >= D {
+        return true;
+    }
+    let (done, rest) = l.split_at_mut(J);
+    let col_j = &mut rest[0];
+    let mut pivot = col_j[J];
+    for col in done.iter() {
+        pivot -= col[J] * col[J];
+    }
+    if pivot.re().is_nan() || pivot.re() <= 0.0 {
+        return false;
+    }
+    let l_jj = pivot.sqrt();
+    col_j[J] = l_jj;
+    let inv = S::one() / l_jj;
+    inv_diag[J] = inv;
+    for i in (J + 1)..D {
+        let mut v = col_j[i];
+        for col in done.iter() {
+            v -= col[i] * col[J];
+        }
+        col_j[i] = v * inv;
+    }
     true
 }
 
