@@ -163,7 +163,7 @@ fn head_terms<S: Real>(
     let m_rb = head::rigid_body_mass(m_head, &body.head.r_g.map(lit), &body.head.inertia.map(lit));
     let m_a = body.head.added_mass.map(lit::<S>);
     let c_rb = head::coriolis_force(&m_rb, nu);
-    let c_a = head::coriolis_force(&m_a, nu_r);
+    let c_a = head::coriolis_force_symmetrised(&body.head.added_mass_symmetrised, nu_r);
     let tau_d = drag::head_drag(&body.head.drag, nu_r);
     let weight = m_head * lit::<S>(p.gravity);
     let buoyancy = lit::<S>(p.water_density * p.gravity * body.head.volume);

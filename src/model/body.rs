@@ -27,6 +27,9 @@ pub(super) struct Head {
     pub(super) r_b: Vector3<f64>,
     /// Lamb's added mass of the spheroid.
     pub(super) added_mass: Matrix6<f64>,
+    /// Its symmetrised form (M_A + M_A^T) / 2, for C_A(nu_r) nu_r
+    /// ([`head::coriolis_force_symmetrised`]).
+    pub(super) added_mass_symmetrised: Matrix6<f64>,
     pub(super) drag: HeadDrag,
 }
 
@@ -163,6 +166,7 @@ impl Head {
             r_g: Vector3::new(0.0, 0.0, p.cg_depth),
             r_b: Vector3::zeros(),
             added_mass,
+            added_mass_symmetrised: head::symmetrised(&added_mass),
             drag,
         })
     }

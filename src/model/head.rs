@@ -253,6 +253,33 @@ pub fn coriolis_force<S: Real>(mass: &Matrix6<S>, nu: &Vector6<S>) -> Vector6<S>
     Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z)
 }
 
+/// The symmetrised mass matrix (M + M^T) / 2 that [`coriolis_force`] takes
+/// the momenta with, entry by entry `0.5 (m_rc + m_cr)`.
+pub fn symmetrised(mass: &Matrix6<f64>) -> Matrix6<f64> {
+    Matrix6::from_fn(|r, c| 0.5 * (mass[(r, c)] + mass[(c, r)]))
+}
+
+/// [`coriolis_force`] of a constant mass matrix (the added mass) given by
+/// its [`symmetrised`] form `sym`, computed once instead of at every call:
+/// the same operations on the same values (a dual number's derivative
+/// part of each entry is zero either way).
+pub fn coriolis_force_symmetrised<S: Real>(sym: &Matrix6<f64>, nu: &Vector6<S>) -> Vector6<S> {
+    let nu1 = Vector3::new(nu[0], nu[1], nu[2]);
+    let nu2 = Vector3::new(nu[3], nu[4], nu[5]);
+    let mut p1 = Vector3::zeros();
+    let mut p2 = Vector3::zeros();
+    for r in 0..3 {
+        for c in 0..6 {
+            let v = nu[c];
+            p1[r] += S::from(sym[(r, c)]) * v;
+            p2[r] += S::from(sym[(3 + r, c)]) * v;
+        }
+    }
+    let f = nu2.cross(&p1);
+    let m = nu1.cross(&p1) + nu2.cross(&p2);
+    Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -502,6 +529,21 @@ mod tests {
             let got = coriolis_force(&m, &nu);
             let scale = m.norm() * nu.norm_squared();
             assert!((got - expect).norm() <= 1e-12 * scale, "{got} vs {expect}");
+            // Symmetrised once beforehand: the same operations, bit for bit,
+            // in f64 and in dual numbers (value and derivative parts).
+            assert_eq!(
+                coriolis_force_symmetrised(&symmetrised(&m), &nu).map(f64::to_bits),
+                got.map(f64::to_bits)
+            );
+            let dual_nu = nu.map(|v| num_dual::Dual64::new(v, 0.5 - v));
+            let by_dual = coriolis_force(&m.map(num_dual::Dual64::from), &dual_nu);
+            let by_sym = coriolis_force_symmetrised(&symmetrised(&m), &dual_nu);
+            for (a, b) in by_dual.iter().zip(by_sym.iter()) {
+                assert_eq!(
+                    (a.re.to_bits(), a.eps.to_bits()),
+                    (b.re.to_bits(), b.eps.to_bits())
+                );
+            }
         }
     }
 
