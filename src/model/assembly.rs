@@ -197,7 +197,6 @@ fn tip_to_base<S: Real>(
     ws: &mut Workspace<S>,
     recorded: &mut Recorded<S>,
 ) -> Composite<S> {
-    let p = &body.params;
     let n = body.tail.len();
     let z = Vector3::z();
     let v0 = nu.fixed_rows::<3>(0).into_owned();
@@ -216,10 +215,10 @@ fn tip_to_base<S: Real>(
         let alpha_bias = w0.cross(&(z * k.omega_rel));
 
         // Rigid link: uniform rod, centre c = (L/2) e from the joint.
+        let rod = body.tail.rods[i];
         let mass = lit::<S>(link.mass);
-        let cvec = k.e * lit::<S>(0.5 * link.length);
-        let i_rod = (Matrix3::identity() - k.e * k.e.transpose())
-            * lit::<S>(link.mass * link.length * link.length / 12.0);
+        let cvec = k.e * lit::<S>(rod.half_length);
+        let i_rod = (Matrix3::identity() - k.e * k.e.transpose()) * lit::<S>(rod.inertia);
         let sc = kinematics::smtrx(&cvec);
         let i_p = i_rod - sc * sc * mass;
         let f_rigid =
@@ -234,21 +233,13 @@ fn tip_to_base<S: Real>(
         let (f_added, t_added) = am.momentum_rate(&nn, &omega_i, &w0, &v_rel, &a_bias, &alpha_bias);
 
         // Cross-flow drag along the link (normal velocity w0 + s Omega_z).
-        let (d0, slope) = body.tail.depth[i];
         let mut f_drag = S::zero();
         let mut m_drag = S::zero();
-        for (node, weight) in GAUSS6 {
-            let s = 0.5 * link.length * (1.0 + node);
-            let ds = 0.5 * link.length * weight;
-            let w_s = w_n + omega_z * lit::<S>(s);
-            let f = drag::cross_flow_per_length(
-                p.water_density,
-                p.tail_drag_coefficient,
-                d0 + slope * s,
-                w_s,
-            ) * lit::<S>(ds);
+        for strip in &body.tail.strips[i] {
+            let w_s = w_n + omega_z * lit::<S>(strip.s);
+            let f = drag::cross_flow(strip.coefficient, w_s) * lit::<S>(strip.ds);
             f_drag += f;
-            m_drag += f * lit::<S>(s);
+            m_drag += f * lit::<S>(strip.s);
             recorded.drag_power -= f * w_s;
         }
         let mut wrench_f = nn * f_drag;
@@ -378,14 +369,3 @@ fn mass_matrix_and_rhs<S: Real>(
         }
     }
 }
-
-/// Gauss-Legendre nodes and weights on \[-1, 1\], 6 points, for the drag
-/// strips (|w| w is not polynomial along the link).
-const GAUSS6: [(f64, f64); 6] = [
-    (-0.932_469_514_203_152, 0.171_324_492_379_170),
-    (-0.661_209_386_466_265, 0.360_761_573_048_139),
-    (-0.238_619_186_083_197, 0.467_913_934_572_691),
-    (0.238_619_186_083_197, 0.467_913_934_572_691),
-    (0.661_209_386_466_265, 0.360_761_573_048_139),
-    (0.932_469_514_203_152, 0.171_324_492_379_170),
-];

@@ -108,7 +108,21 @@ pub fn head_drag<S: Real>(p: &HeadDrag, nu_r: &Vector6<S>) -> Vector6<S> {
 /// Cross-flow drag per unit length on a strip of depth `depth` moving with
 /// normal velocity w: f = -(1/2) rho Cd_c depth |w| w [N/m].
 pub fn cross_flow_per_length<S: Real>(rho: f64, cd_c: f64, depth: f64, w: S) -> S {
-    lit::<S>(-0.5 * rho * cd_c * depth) * w.abs() * w
+    cross_flow(cross_flow_coefficient(rho, cd_c, depth), w)
+}
+
+/// The coefficient -(1/2) rho Cd_c depth [kg/m^2] of
+/// [`cross_flow_per_length`], a constant of a strip of the tail
+/// ([`DragStrip`](super::tail::DragStrip)).
+pub fn cross_flow_coefficient(rho: f64, cd_c: f64, depth: f64) -> f64 {
+    -0.5 * rho * cd_c * depth
+}
+
+/// [`cross_flow_per_length`] from its [`cross_flow_coefficient`]:
+/// f = coefficient |w| w [N/m].
+#[inline]
+pub fn cross_flow<S: Real>(coefficient: f64, w: S) -> S {
+    lit::<S>(coefficient) * w.abs() * w
 }
 
 /// The moments `I_k = int_{t1}^{t2} t^k sqrt(1 - t^2) dt`, k = 0..3, for

@@ -88,6 +88,67 @@ pub struct Tail {
     pub depth: Vec<(f64, f64)>,
     /// Virtual mass per unit length at the TE, m = (pi/4) rho s^2 beta \[kg/m\].
     pub te_virtual_mass: f64,
+    /// Each link's rod constants.
+    pub rods: Vec<Rod>,
+    /// Each link's strips of the cross-flow drag quadrature.
+    pub strips: Vec<[DragStrip; 6]>,
+}
+
+/// The constants of a link as a uniform rod, computed once from its
+/// length L and mass m.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Rod {
+    /// L / 2 \[m\]: the centre is at (L / 2) e from the proximal joint.
+    pub half_length: f64,
+    /// m L^2 / 12 \[kg m2\]: the inertia about the centre's normal axes.
+    pub inertia: f64,
+}
+
+impl Rod {
+    fn of_link(link: &Link) -> Rod {
+        Rod {
+            half_length: 0.5 * link.length,
+            inertia: link.mass * link.length * link.length / 12.0,
+        }
+    }
+}
+
+/// One strip of a link's cross-flow drag, at a node of the 6-point
+/// Gauss-Legendre rule along the link (|w| w is not polynomial along it),
+/// computed once from the link's length and depth.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DragStrip {
+    /// Station s from the proximal joint \[m\].
+    pub s: f64,
+    /// Its weight ds \[m\].
+    pub ds: f64,
+    /// -(1/2) rho Cd depth(s) \[kg/m2\]
+    /// ([`cross_flow_coefficient`](super::drag::cross_flow_coefficient)).
+    pub coefficient: f64,
+}
+
+/// Gauss-Legendre nodes and weights on \[-1, 1\], 6 points, for the drag
+/// strips.
+const GAUSS6: [(f64, f64); 6] = [
+    (-0.932_469_514_203_152, 0.171_324_492_379_170),
+    (-0.661_209_386_466_265, 0.360_761_573_048_139),
+    (-0.238_619_186_083_197, 0.467_913_934_572_691),
+    (0.238_619_186_083_197, 0.467_913_934_572_691),
+    (0.661_209_386_466_265, 0.360_761_573_048_139),
+    (0.932_469_514_203_152, 0.171_324_492_379_170),
+];
+
+/// The drag strips of a link of `length` with depth d0 + slope s, in water
+/// of density `rho` with the cross-flow drag coefficient `cd_c`.
+fn drag_strips(rho: f64, cd_c: f64, length: f64, d0: f64, slope: f64) -> [DragStrip; 6] {
+    GAUSS6.map(|(node, weight)| {
+        let s = 0.5 * length * (1.0 + node);
+        DragStrip {
+            s,
+            ds: 0.5 * length * weight,
+            coefficient: super::drag::cross_flow_coefficient(rho, cd_c, d0 + slope * s),
+        }
+    })
 }
 
 impl Tail {
@@ -113,9 +174,24 @@ impl Tail {
                 |s| d0 + slope * s,
             ));
         }
+        let strips = depth
+            .iter()
+            .zip(links)
+            .map(|(&(d0, slope), link)| {
+                drag_strips(
+                    p.water_density,
+                    p.tail_drag_coefficient,
+                    link.length,
+                    d0,
+                    slope,
+                )
+            })
+            .collect();
         Tail {
             links: links.to_vec(),
             added_mass,
+            rods: links.iter().map(Rod::of_link).collect(),
+            strips,
             depth,
             te_virtual_mass: super::lighthill::virtual_mass_per_length(
                 p.water_density,
