@@ -26,7 +26,7 @@ use super::kinematics;
 use super::layout::{Layout, NH};
 use super::lighthill::trailing_edge_force;
 use super::real::{Real, lit};
-use super::servo::{ServoState, servo};
+use super::servo::{ServoState, servo_at};
 use super::tail::JointDrive;
 use super::workspace::{LinkKinematics, Recorded, Workspace};
 
@@ -344,6 +344,7 @@ fn mass_matrix_and_rhs<S: Real>(
 
     // Servos drive the joints; the reflected rotor inertia adds to M. A
     // passive joint's spring and damper act instead.
+    let motor = p.servo.constants_at(inputs.servo_voltage);
     for i in 0..n {
         if let JointDrive::Passive { stiffness, damping } = body.tail.links[i].drive {
             let torque = lit::<S>(-stiffness) * ws.theta[i] - lit::<S>(damping) * ws.dtheta[i];
@@ -358,8 +359,9 @@ fn mass_matrix_and_rhs<S: Real>(
         ws.mass[(NH + i, NH + i)] += lit::<S>(p.servo.rotor_inertia);
         if !p.ideal_servo {
             let theta_cmd = command.map_or(ws.theta_ref[i], |c| lit(c[i]));
-            ws.servo[i] = servo(
+            ws.servo[i] = servo_at(
                 &p.servo,
+                &motor,
                 inputs.servo_voltage,
                 theta_cmd,
                 ws.theta[i],

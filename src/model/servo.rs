@@ -361,6 +361,20 @@ pub fn servo<S: Real>(
     theta: S,
     dtheta: S,
 ) -> ServoState<S> {
+    servo_at(p, &p.constants_at(supply), supply, theta_ref, theta, dtheta)
+}
+
+/// [`servo`] with the motor constants `k` at `supply` given
+/// (`p.constants_at(supply)`): the servos of one evaluation share the
+/// supply, so their constants are computed once for all joints.
+pub fn servo_at<S: Real>(
+    p: &ServoParams,
+    k: &MotorConstants<S>,
+    supply: S,
+    theta_ref: S,
+    theta: S,
+    dtheta: S,
+) -> ServoState<S> {
     if supply.re() <= 0.0 {
         let tau_f = friction(p, dtheta);
         return ServoState {
@@ -374,7 +388,6 @@ pub fn servo<S: Real>(
             shaft_power: -tau_f * dtheta,
         };
     }
-    let k = p.constants_at(supply);
     let tau_f = coulomb(k.friction_torque, p.friction_smoothing_rate, dtheta);
     let error = dead_zone(theta_ref - theta, p.deadband);
     let voltage = saturate(lit::<S>(p.kp) * error - lit::<S>(p.kd) * dtheta, supply);
