@@ -304,6 +304,62 @@ mod tests {
         }
     }
 
+    /// Cholesky-Crout as one loop over the columns (the form the kernel
+    /// had before its columns were unrolled), with the same operations in
+    /// the same order as [`cholesky_solve_fixed`].
+    fn crout_by_loop(m: &DMatrix<f64>, b: &DVector<f64>) -> DVector<f64> {
+        let d = m.nrows();
+        let mut l = m.clone();
+        let mut inv_diag = vec![0.0; d];
+        for j in 0..d {
+            let mut pivot = l[(j, j)];
+            for k in 0..j {
+                pivot -= l[(j, k)] * l[(j, k)];
+            }
+            let l_jj = pivot.sqrt();
+            l[(j, j)] = l_jj;
+            inv_diag[j] = 1.0 / l_jj;
+            for i in (j + 1)..d {
+                let mut v = l[(i, j)];
+                for k in 0..j {
+                    v -= l[(i, k)] * l[(j, k)];
+                }
+                l[(i, j)] = v * inv_diag[j];
+            }
+        }
+        let mut y = b.clone();
+        for i in 0..d {
+            let mut v = b[i];
+            for k in 0..i {
+                v -= l[(i, k)] * y[k];
+            }
+            y[i] = v * inv_diag[i];
+        }
+        for i in (0..d).rev() {
+            let mut v = y[i];
+            for k in (i + 1)..d {
+                v -= l[(k, i)] * y[k];
+            }
+            y[i] = v * inv_diag[i];
+        }
+        y
+    }
+
+    #[test]
+    fn the_unrolled_columns_solve_bit_for_bit_as_one_loop() {
+        let mut rng = Rng(0x5eed_c0de_0bad_f00d);
+        for d in 7..=10 {
+            for _ in 0..20 {
+                let m = spd(d, &mut rng);
+                let b = DVector::from_fn(d, |_, _| rng.next());
+                let mut x = DVector::zeros(d);
+                assert!(solve_spd(&mut m.clone(), &b, &mut x), "d = {d}");
+                let expect = crout_by_loop(&m, &b);
+                assert_eq!(x.map(f64::to_bits), expect.map(f64::to_bits), "d = {d}");
+            }
+        }
+    }
+
     #[test]
     fn solve_spd_rejects_matrices_that_are_not_positive_definite() {
         for d in [8, 12] {
