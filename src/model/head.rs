@@ -237,8 +237,6 @@ pub fn m2c<S: Real>(mass: &Matrix6<S>, nu: &Vector6<S>) -> Matrix6<S> {
 /// [m/s, rad/s]. Returns [N, N m]; equal to `m2c(mass, nu) * nu` up to
 /// rounding, at a fraction of the cost (no 6x6 product).
 pub fn coriolis_force<S: Real>(mass: &Matrix6<S>, nu: &Vector6<S>) -> Vector6<S> {
-    let nu1 = Vector3::new(nu[0], nu[1], nu[2]);
-    let nu2 = Vector3::new(nu[3], nu[4], nu[5]);
     let mut p1 = Vector3::zeros();
     let mut p2 = Vector3::zeros();
     for r in 0..3 {
@@ -248,8 +246,16 @@ pub fn coriolis_force<S: Real>(mass: &Matrix6<S>, nu: &Vector6<S>) -> Vector6<S>
             p2[r] += S::from(0.5) * (mass[(3 + r, c)] + mass[(c, 3 + r)]) * v;
         }
     }
-    let f = nu2.cross(&p1);
-    let m = nu1.cross(&p1) + nu2.cross(&p2);
+    force_of_momenta(nu, &p1, &p2)
+}
+
+/// C(nu) nu from the momenta p1, p2 (see [`coriolis_force`]):
+/// `[nu2 x p1 ; nu1 x p1 + nu2 x p2]`.
+fn force_of_momenta<S: Real>(nu: &Vector6<S>, p1: &Vector3<S>, p2: &Vector3<S>) -> Vector6<S> {
+    let nu1 = Vector3::new(nu[0], nu[1], nu[2]);
+    let nu2 = Vector3::new(nu[3], nu[4], nu[5]);
+    let f = nu2.cross(p1);
+    let m = nu1.cross(p1) + nu2.cross(p2);
     Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z)
 }
 
@@ -264,8 +270,6 @@ pub fn symmetrised(mass: &Matrix6<f64>) -> Matrix6<f64> {
 /// the same operations on the same values (a dual number's derivative
 /// part of each entry is zero either way).
 pub fn coriolis_force_symmetrised<S: Real>(sym: &Matrix6<f64>, nu: &Vector6<S>) -> Vector6<S> {
-    let nu1 = Vector3::new(nu[0], nu[1], nu[2]);
-    let nu2 = Vector3::new(nu[3], nu[4], nu[5]);
     let mut p1 = Vector3::zeros();
     let mut p2 = Vector3::zeros();
     for r in 0..3 {
@@ -275,9 +279,7 @@ pub fn coriolis_force_symmetrised<S: Real>(sym: &Matrix6<f64>, nu: &Vector6<S>) 
             p2[r] += S::from(sym[(3 + r, c)]) * v;
         }
     }
-    let f = nu2.cross(&p1);
-    let m = nu1.cross(&p1) + nu2.cross(&p2);
-    Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z)
+    force_of_momenta(nu, &p1, &p2)
 }
 
 #[cfg(test)]
