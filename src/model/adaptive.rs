@@ -24,18 +24,19 @@
 //!
 //! # Communication points
 //!
-//! [`Dopri5::advance`] integrates over one communication step \[t, t + h\]
-//! and lands exactly on t + h (the last step is shortened to reach it; a
-//! last step that would fall within [`LANDING_SNAP`] of it is stretched onto
-//! it instead of leaving a sliver), starting afresh with the largest step
-//! `h_max` (or the call's length, if shorter). [`Dopri5::advance_from`]
-//! starts instead from the step the controller proposed at the end of the
-//! previous call, and writes back the proposal for the next
-//! ([`StepProposal`]; the rule is in [`step_control`]'s module doc): the
-//! step carried over, as integrators for a single long run do. The
-//! proposal is the caller's state, passed in and out; the integrator itself
-//! has no memory between calls, so an FMU state that holds the time, y and
-//! the proposal continues bit for bit, and the same communication points
+//! [`AdaptiveIntegrator::advance`] integrates over one communication step
+//! \[t, t + h\] and lands exactly on t + h (the last step is shortened to
+//! reach it; a last step that would fall within [`LANDING_SNAP`] of it is
+//! stretched onto it instead of leaving a sliver), starting afresh with the
+//! largest step `h_max` (or the call's length, if shorter).
+//! [`AdaptiveIntegrator::advance_from`] starts instead from the step the
+//! controller proposed at the end of the previous call, and writes back the
+//! proposal for the next ([`StepProposal`]; the rule is in
+//! [`step_control`](super::step_control)'s module doc): the step carried
+//! over, as integrators for a single long run do. The proposal is the
+//! caller's state, passed in and out; the integrator itself has no memory
+//! between calls, so an FMU state that holds the time, y and the proposal
+//! continues bit for bit, and the same communication points
 //! from the same proposal give the same result.
 //!
 //! Starting every call afresh at `h_max` costs rejections at 10 ms
@@ -52,8 +53,10 @@
 //! judged not worth a second thing to save with the state.)
 
 use super::integrator::OdeSystem;
-use super::step_control::{self, EmbeddedMethod, StepCounts};
-pub use super::step_control::{AdaptiveError, LANDING_SNAP, StepProposal, Tolerances};
+pub use super::step_control::{
+    AdaptiveError, AdaptiveIntegrator, LANDING_SNAP, StepProposal, Tolerances,
+};
+use super::step_control::{EmbeddedMethod, StepCounts};
 
 /// Butcher tableau of DOPRI5 (HNW Table II.5.2).
 mod tableau {
@@ -102,7 +105,7 @@ pub struct Dopri5 {
     k: [Vec<f64>; 7],
     /// Stage states, then the new state.
     tmp: Vec<f64>,
-    /// The state at the start of [`Dopri5::advance`], restored on error.
+    /// The state at the start of a call, restored on error.
     start: Vec<f64>,
     /// Accepted and rejected steps since creation (for studies and tests).
     counts: StepCounts,
@@ -127,52 +130,6 @@ impl Dopri5 {
     /// Accepted and rejected steps so far.
     pub fn counts(&self) -> (u64, u64) {
         (self.counts.accepted, self.counts.rejected)
-    }
-
-    fn ensure_dim(&mut self, n: usize) {
-        if self.dim() != n {
-            *self = Self::new(n);
-        }
-    }
-
-    /// Integrates from `t` to exactly `t + h` with error control, and
-    /// returns `t + h`; starts afresh at `tol.h_max` (no step carried in or
-    /// out: [`Dopri5::advance_from`] with a fresh `None`).
-    ///
-    /// Atomic: on `Err`, `y` is as it was at the call. A stage or result
-    /// state that is not finite counts as a rejected step (the step
-    /// shrinks); an error from the system's derivative ends the call (the
-    /// fish's non-finite, pitch-singularity and singular-mass-matrix errors
-    /// do, as with RK4);
-    /// `h <= 0` or NaN leaves everything unchanged; a non-finite `t` or
-    /// `t + h` is [`AdaptiveError::StepSizeTooSmall`] without an evaluation.
-    pub fn advance<S: OdeSystem>(
-        &mut self,
-        sys: &mut S,
-        tol: &Tolerances,
-        t: f64,
-        y: &mut [f64],
-        h: f64,
-    ) -> Result<f64, AdaptiveError<S::Error>> {
-        self.advance_from(sys, tol, t, y, h, &mut None)
-    }
-
-    /// [`Dopri5::advance`] starting from the step `proposal` (at most
-    /// `tol.h_max`; `h_max` if it is `None`, not finite or not positive),
-    /// which on success becomes the controller's proposal for the next
-    /// call (module [`step_control`]). On `Err`, and when `h <= 0` or NaN,
-    /// `proposal` is left as it was, as `y` is.
-    pub fn advance_from<S: OdeSystem>(
-        &mut self,
-        sys: &mut S,
-        tol: &Tolerances,
-        t: f64,
-        y: &mut [f64],
-        h: f64,
-        proposal: &mut StepProposal,
-    ) -> Result<f64, AdaptiveError<S::Error>> {
-        self.ensure_dim(y.len());
-        step_control::advance(self, sys, tol, t, y, h, proposal)
     }
 }
 
@@ -254,6 +211,12 @@ impl<S: OdeSystem> EmbeddedMethod<S> for Dopri5 {
 
     fn start_mut(&mut self) -> &mut Vec<f64> {
         &mut self.start
+    }
+
+    fn size_for(&mut self, _sys: &S, n: usize) {
+        if self.dim() != n {
+            *self = Self::new(n);
+        }
     }
 }
 

@@ -22,7 +22,7 @@
 //!
 //! which behaves as O(h^8), so the step factor is 0.9 ||err||^(-1/8). The
 //! shared controller, the landing on the call's end and the step carried
-//! between calls are those of DOPRI5 ([`step_control`]).
+//! between calls are those of DOPRI5 ([`step_control`](super::step_control)).
 //!
 //! # Why an order-8 method here
 //!
@@ -50,8 +50,8 @@
 //! refresh computes it, and the next call's k_1 is then the fish's memo.
 
 use super::integrator::OdeSystem;
-use super::step_control::{self, EmbeddedMethod, StepCounts};
 pub use super::step_control::{AdaptiveError, LANDING_SNAP, StepProposal, Tolerances};
+use super::step_control::{EmbeddedMethod, StepCounts};
 
 /// The coefficients of DOP853 (HNW sec. II.10 and the authors' code
 /// `dop853.f`, to 30 digits; zeros written out).
@@ -229,7 +229,7 @@ pub struct Dop853 {
     /// The sums sum_j E5_j k_j and sum_j E3_j k_j of the error estimate.
     e5: Vec<f64>,
     e3: Vec<f64>,
-    /// The state at the start of [`Dop853::advance`], restored on error.
+    /// The state at the start of a call, restored on error.
     start: Vec<f64>,
     /// Whether k_1 must be computed at the current point before the next
     /// attempt (after an accepted step: the derivative at the new point,
@@ -261,43 +261,6 @@ impl Dop853 {
     /// Accepted and rejected steps so far.
     pub fn counts(&self) -> (u64, u64) {
         (self.counts.accepted, self.counts.rejected)
-    }
-
-    fn ensure_dim(&mut self, n: usize) {
-        if self.dim() != n {
-            *self = Self::new(n);
-        }
-    }
-
-    /// Integrates from `t` to exactly `t + h` with error control and
-    /// returns `t + h`, starting afresh at `tol.h_max`; the contract of
-    /// [`Dopri5::advance`](super::adaptive::Dopri5::advance) (atomic on
-    /// `Err`).
-    pub fn advance<S: OdeSystem>(
-        &mut self,
-        sys: &mut S,
-        tol: &Tolerances,
-        t: f64,
-        y: &mut [f64],
-        h: f64,
-    ) -> Result<f64, AdaptiveError<S::Error>> {
-        self.advance_from(sys, tol, t, y, h, &mut None)
-    }
-
-    /// [`Dop853::advance`] starting from the step `proposal`, which on
-    /// success becomes the proposal for the next call (module
-    /// [`step_control`]); on `Err` it is left as it was, as `y` is.
-    pub fn advance_from<S: OdeSystem>(
-        &mut self,
-        sys: &mut S,
-        tol: &Tolerances,
-        t: f64,
-        y: &mut [f64],
-        h: f64,
-        proposal: &mut StepProposal,
-    ) -> Result<f64, AdaptiveError<S::Error>> {
-        self.ensure_dim(y.len());
-        step_control::advance(self, sys, tol, t, y, h, proposal)
     }
 }
 
@@ -406,6 +369,12 @@ impl<S: OdeSystem> EmbeddedMethod<S> for Dop853 {
     fn start_mut(&mut self) -> &mut Vec<f64> {
         &mut self.start
     }
+
+    fn size_for(&mut self, _sys: &S, n: usize) {
+        if self.dim() != n {
+            *self = Self::new(n);
+        }
+    }
 }
 
 /// acc += a x, component by component.
@@ -418,6 +387,7 @@ fn axpy(acc: &mut [f64], a: f64, x: &[f64]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::step_control::AdaptiveIntegrator;
     use crate::model::test_support::{Decay, Oscillator};
 
     fn tol(rtol: f64, h_max: f64) -> Tolerances {

@@ -66,6 +66,7 @@ use super::jacobian::{self, Tangent};
 use super::layout::Layout;
 use super::params::Params;
 use super::rosenbrock::RosenbrockW;
+use super::step_control::AdaptiveIntegrator;
 use super::step_policy::{self, Plan};
 use super::tail::Link;
 use super::workspace::Workspace;
@@ -547,49 +548,24 @@ impl Fish {
                 ModelError::TooManySteps { time: t, attempts }
             }
         };
-        match plan {
+        let (state, proposal) = (&mut self.state, &mut self.step_proposal);
+        let adaptive = match plan {
             Plan::Adaptive(tol) => self
                 .dopri
-                .advance_from(
-                    &mut sys,
-                    &tol,
-                    t,
-                    &mut self.state,
-                    h,
-                    &mut self.step_proposal,
-                )
-                .map_err(adaptive_error),
+                .advance_from(&mut sys, &tol, t, state, h, proposal),
             Plan::LinearlyImplicit(tol) => self
                 .rosenbrock
-                .advance_from(
-                    &mut sys,
-                    &tol,
-                    t,
-                    &mut self.state,
-                    h,
-                    &mut self.step_proposal,
-                )
-                .map_err(adaptive_error),
+                .advance_from(&mut sys, &tol, t, state, h, proposal),
             Plan::HighOrder(tol) => self
                 .dop853
-                .advance_from(
-                    &mut sys,
-                    &tol,
-                    t,
-                    &mut self.state,
-                    h,
-                    &mut self.step_proposal,
-                )
-                .map_err(adaptive_error),
-            Plan::FixedStep { dt } => self.rk4.advance(
-                &mut sys,
-                self.clock.grid_origin(),
-                dt,
-                t,
-                &mut self.state,
-                h,
-            ),
-        }
+                .advance_from(&mut sys, &tol, t, state, h, proposal),
+            Plan::FixedStep { dt } => {
+                return self
+                    .rk4
+                    .advance(&mut sys, self.clock.grid_origin(), dt, t, state, h);
+            }
+        };
+        adaptive.map_err(adaptive_error)
     }
 
     /// [`Fish::integrate`] over `[t0, t0 + h]` with the servos' command

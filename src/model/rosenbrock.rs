@@ -56,19 +56,20 @@
 //! the local error of the order-2 solution), limited to factors 0.2 to 5
 //! (not above 1 right after a rejection), the last step landing exactly on
 //! t + h ([`LANDING_SNAP`](super::step_control::LANDING_SNAP)).
-//! [`RosenbrockW::advance`] starts each call afresh at the largest step;
-//! [`RosenbrockW::advance_from`] starts from the caller's
-//! [`StepProposal`], the step the controller proposed at the end of the
-//! previous call, and writes back the next one (module
-//! [`step_control`]). The integrator has no memory between calls: with the
-//! proposal saved by the caller along with the state and the time, an FMU
-//! state continues bit for bit.
+//! [`AdaptiveIntegrator::advance`](super::step_control::AdaptiveIntegrator::advance)
+//! starts each call afresh at the largest step;
+//! [`AdaptiveIntegrator::advance_from`](super::step_control::AdaptiveIntegrator::advance_from)
+//! starts from the caller's
+//! [`StepProposal`](super::step_control::StepProposal), the step the
+//! controller proposed at the end of the previous call, and writes back
+//! the next one (module [`step_control`](super::step_control)). The
+//! integrator has no memory between calls: with the proposal saved by the
+//! caller along with the state and the time, an FMU state continues bit for
+//! bit.
 
 use super::integrator::OdeSystem;
 use super::linalg::{lu_in_place, lu_solve_in_place};
-use super::step_control::{
-    self, AdaptiveError, EmbeddedMethod, StepCounts, StepProposal, Tolerances,
-};
+use super::step_control::{AdaptiveError, EmbeddedMethod, StepCounts, Tolerances};
 
 /// A system that provides an approximation A of its Jacobian df/dy whose
 /// non-zero entries lie in a few columns.
@@ -153,7 +154,7 @@ pub struct RosenbrockW {
     piv: Vec<usize>,
     /// The C part of a solve.
     xc: Vec<f64>,
-    /// The state at the start of [`RosenbrockW::advance`], restored on error.
+    /// The state at the start of a call, restored on error.
     start: Vec<f64>,
     /// f(t_n, y_n) and A are due at the start of the next attempt (after
     /// an accepted step, or at the start of a call).
@@ -188,48 +189,6 @@ impl RosenbrockW {
     /// Accepted and rejected steps so far.
     pub fn counts(&self) -> (u64, u64) {
         (self.counts.accepted, self.counts.rejected)
-    }
-
-    fn ensure_dim(&mut self, n: usize, m: usize) {
-        if self.dim() != n || self.cols.len() != m {
-            let counts = self.counts;
-            *self = Self::new(n, m);
-            self.counts = counts;
-        }
-    }
-
-    /// Integrates from `t` to exactly `t + h` with error control, and
-    /// returns `t + h`; the same contract as
-    /// [`Dopri5::advance`](super::adaptive::Dopri5::advance) (atomic, a
-    /// non-finite stage or a singular W counts as a rejected step, an error
-    /// of the system ends the call, `h <= 0` or NaN does nothing, each call
-    /// starts afresh at `tol.h_max`).
-    pub fn advance<S: ColumnJacobian>(
-        &mut self,
-        sys: &mut S,
-        tol: &Tolerances,
-        t: f64,
-        y: &mut [f64],
-        h: f64,
-    ) -> Result<f64, AdaptiveError<S::Error>> {
-        self.advance_from(sys, tol, t, y, h, &mut None)
-    }
-
-    /// [`RosenbrockW::advance`] starting from the step `proposal`, which
-    /// on success becomes the proposal for the next call; on `Err` it is
-    /// left as it was (as
-    /// [`Dopri5::advance_from`](super::adaptive::Dopri5::advance_from)).
-    pub fn advance_from<S: ColumnJacobian>(
-        &mut self,
-        sys: &mut S,
-        tol: &Tolerances,
-        t: f64,
-        y: &mut [f64],
-        h: f64,
-        proposal: &mut StepProposal,
-    ) -> Result<f64, AdaptiveError<S::Error>> {
-        self.ensure_dim(y.len(), sys.jacobian_columns());
-        step_control::advance(self, sys, tol, t, y, h, proposal)
     }
 }
 
@@ -370,11 +329,22 @@ impl<S: ColumnJacobian> EmbeddedMethod<S> for RosenbrockW {
     fn start_mut(&mut self) -> &mut Vec<f64> {
         &mut self.start
     }
+
+    /// Keeps the step counts when the scratch is resized.
+    fn size_for(&mut self, sys: &S, n: usize) {
+        let m = sys.jacobian_columns();
+        if self.dim() != n || self.cols.len() != m {
+            let counts = self.counts;
+            *self = Self::new(n, m);
+            self.counts = counts;
+        }
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::step_control::AdaptiveIntegrator;
     use crate::model::test_support::Failing;
 
     /// y' = f(t, y) with a fixed column-sparse A (any A: the method's order

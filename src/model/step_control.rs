@@ -139,28 +139,78 @@ pub(super) trait EmbeddedMethod<S: OdeSystem> {
     fn counts_mut(&mut self) -> &mut StepCounts;
 
     /// The method's scratch copy of the state at the start of a call, to
-    /// undo a failed one ([`advance`]).
+    /// undo a failed one ([`AdaptiveIntegrator::advance_from`]).
     fn start_mut(&mut self) -> &mut Vec<f64>;
+
+    /// Sizes the method's scratch for states of length `n` of `sys` (a
+    /// no-op when it already is).
+    fn size_for(&mut self, sys: &S, n: usize);
 }
 
-/// One call of an adaptive integrator: [`drive`] from `t` to exactly
-/// `t + h` from `proposal`, atomically (on `Err`, `y` and `proposal` are as
-/// they were); `h <= 0` or NaN does nothing. Returns `t + h`.
-pub(super) fn advance<S: OdeSystem, M: EmbeddedMethod<S>>(
-    method: &mut M,
-    sys: &mut S,
-    tol: &Tolerances,
-    t: f64,
-    y: &mut [f64],
-    h: f64,
-    proposal: &mut StepProposal,
-) -> Result<f64, AdaptiveError<S::Error>> {
-    let mut start = std::mem::take(method.start_mut());
-    let result = advance_atomically(&mut start, t, y, h, |t_end, y| {
-        drive(method, sys, tol, t, t_end, y, proposal)
-    });
-    *method.start_mut() = start;
-    result
+/// The calls of an adaptive integrator, the same for every method under
+/// this module's control ([`Dopri5`](super::adaptive::Dopri5),
+/// [`RosenbrockW`](super::rosenbrock::RosenbrockW),
+/// [`Dop853`](super::dop853::Dop853)).
+pub trait AdaptiveIntegrator<S: OdeSystem> {
+    /// Integrates from `t` to exactly `t + h` with error control, and
+    /// returns `t + h`; starts afresh at `tol.h_max` (no step carried in or
+    /// out: [`AdaptiveIntegrator::advance_from`] with a fresh `None`).
+    ///
+    /// Atomic: on `Err`, `y` is as it was at the call. A stage or result
+    /// state that is not finite counts as a rejected step (the step
+    /// shrinks), as does a singular W in ROS34PW2; an error from the
+    /// system's derivative ends the call (the fish's non-finite,
+    /// pitch-singularity and singular-mass-matrix errors do, as with RK4);
+    /// `h <= 0` or NaN leaves everything unchanged; a non-finite `t` or
+    /// `t + h` is [`AdaptiveError::StepSizeTooSmall`] without an evaluation.
+    fn advance(
+        &mut self,
+        sys: &mut S,
+        tol: &Tolerances,
+        t: f64,
+        y: &mut [f64],
+        h: f64,
+    ) -> Result<f64, AdaptiveError<S::Error>> {
+        self.advance_from(sys, tol, t, y, h, &mut None)
+    }
+
+    /// [`AdaptiveIntegrator::advance`] starting from the step `proposal`
+    /// (at most `tol.h_max`; `h_max` if it is `None`, not finite or not
+    /// positive), which on success becomes the controller's proposal for
+    /// the next call (module documentation). On `Err`, and when `h <= 0` or
+    /// NaN, `proposal` is left as it was, as `y` is.
+    fn advance_from(
+        &mut self,
+        sys: &mut S,
+        tol: &Tolerances,
+        t: f64,
+        y: &mut [f64],
+        h: f64,
+        proposal: &mut StepProposal,
+    ) -> Result<f64, AdaptiveError<S::Error>>;
+}
+
+/// One call: the step loop (`drive`) from `t` to exactly `t + h` from
+/// `proposal`, with the method's scratch sized for `y` and the state
+/// restored on `Err`.
+impl<S: OdeSystem, M: EmbeddedMethod<S>> AdaptiveIntegrator<S> for M {
+    fn advance_from(
+        &mut self,
+        sys: &mut S,
+        tol: &Tolerances,
+        t: f64,
+        y: &mut [f64],
+        h: f64,
+        proposal: &mut StepProposal,
+    ) -> Result<f64, AdaptiveError<S::Error>> {
+        self.size_for(sys, y.len());
+        let mut start = std::mem::take(self.start_mut());
+        let result = advance_atomically(&mut start, t, y, h, |t_end, y| {
+            drive(self, sys, tol, t, t_end, y, proposal)
+        });
+        *self.start_mut() = start;
+        result
+    }
 }
 
 /// Integrates from `t` to exactly `t_end` with `method`'s steps under the
