@@ -42,10 +42,22 @@ def new_slave(md, unzipped, name="inst"):
     return s
 
 
-def start(s, t0=0.0):
+def start(s, t0=0.0, vr=None, **parameters):
+    """Sets up the experiment at `t0`, sets the named parameters (Real
+    ones, then Boolean ones, by their Python type) and initializes."""
     s.setupExperiment(startTime=t0)
+    set_parameters(s, vr, parameters)
     s.enterInitializationMode()
     s.exitInitializationMode()
+
+
+def set_parameters(s, vr, parameters):
+    reals = {n: v for n, v in parameters.items() if not isinstance(v, bool)}
+    booleans = {n: v for n, v in parameters.items() if isinstance(v, bool)}
+    if reals:
+        s.setReal([vr[n] for n in reals], list(reals.values()))
+    if booleans:
+        s.setBoolean([vr[n] for n in booleans], list(booleans.values()))
 
 
 def run(s, vr, seconds, t=0.0):
@@ -191,11 +203,7 @@ def test_fmu_state_and_serialized_state_continue_bit_identically(md, unzipped, v
 
 def test_reset_reproduces_a_fresh_run_bit_identically(md, unzipped, vr):
     s = new_slave(md, unzipped, "reset")
-    s.setupExperiment(startTime=0.0)
-    s.setReal([vr["tbf"]], [1.7])
-    s.setReal([vr["fin_span"]], [0.08])
-    s.enterInitializationMode()
-    s.exitInitializationMode()
+    start(s, vr=vr, tbf=1.7, fin_span=0.08)
     run(s, vr, 0.5)
     s.reset()
     # Every start value is back exactly (read in Initialization mode).
@@ -225,10 +233,7 @@ def test_adaptive_integrator_agrees_with_rk4_and_restores_bit_identically(md, un
     start(rk4)
     a = run(rk4, vr, 2.0)
     dp = new_slave(md, unzipped, "dopri5")
-    dp.setupExperiment(startTime=0.0)
-    dp.setReal([vr["tolerance"]], [1e-6])
-    dp.enterInitializationMode()
-    dp.exitInitializationMode()
+    start(dp, vr=vr, tolerance=1e-6)
     b = run(dp, vr, 2.0)
     for name, x, y, tol in zip(
         ["x", "y", "yaw", "speed", "thrust", "theta1", "theta2"], a, b,
@@ -271,11 +276,7 @@ def test_the_order_8_integrator_is_selected_and_within_its_measured_errors(
     start(rk4)
     a = run(rk4, vr, 2.0)
     dp8 = new_slave(md, unzipped, "dop853")
-    dp8.setupExperiment(startTime=0.0)
-    dp8.setReal([vr["tolerance"], vr["max_step"]], [1e-6, 0.01])
-    dp8.setBoolean([vr["high_order"]], [True])
-    dp8.enterInitializationMode()
-    dp8.exitInitializationMode()
+    start(dp8, vr=vr, tolerance=1e-6, max_step=0.01, high_order=True)
     b = run(dp8, vr, 2.0)
     for name, x, y, tol in zip(["x", "y", "theta1", "theta2", "thrust"],
                                [a[0], a[1], a[5], a[6], a[4]],
@@ -292,8 +293,7 @@ def test_the_order_8_integrator_is_selected_and_within_its_measured_errors(
     # with a message, at the end of initialization.
     both = new_slave(md, unzipped, "both")
     both.setupExperiment(startTime=0.0)
-    both.setReal([vr["tolerance"]], [1e-6])
-    both.setBoolean([vr["high_order"], vr["implicit_servos"]], [True, True])
+    set_parameters(both, vr, dict(tolerance=1e-6, high_order=True, implicit_servos=True))
     both.enterInitializationMode()
     with pytest.raises(FMICallException):
         both.exitInitializationMode()
@@ -315,17 +315,10 @@ def test_the_linearly_implicit_integrator_is_selected_and_within_its_measured_er
     start(rk4)
     a = run(rk4, vr, 2.0)
     row = new_slave(md, unzipped, "ros34pw2")
-    row.setupExperiment(startTime=0.0)
-    row.setReal([vr["tolerance"], vr["max_step"]], [1e-2, 0.01])
-    row.setBoolean([vr["implicit_servos"]], [True])
-    row.enterInitializationMode()
-    row.exitInitializationMode()
+    start(row, vr=vr, tolerance=1e-2, max_step=0.01, implicit_servos=True)
     b = run(row, vr, 2.0)
     dp = new_slave(md, unzipped, "dopri5")
-    dp.setupExperiment(startTime=0.0)
-    dp.setReal([vr["tolerance"], vr["max_step"]], [1e-2, 0.01])
-    dp.enterInitializationMode()
-    dp.exitInitializationMode()
+    start(dp, vr=vr, tolerance=1e-2, max_step=0.01)
     c = run(dp, vr, 2.0)
     for name, x, y, tol in zip(["x", "y", "theta1", "theta2", "thrust"],
                                [a[0], a[1], a[5], a[6], a[4]],
