@@ -192,11 +192,7 @@ impl<S: OdeSystem> EmbeddedMethod<S> for Dopri5 {
             sum += r * r;
         }
         let norm = (sum / y.len().max(1) as f64).sqrt();
-        Ok(if norm.is_finite() {
-            norm
-        } else {
-            f64::INFINITY
-        })
+        Ok(norm)
     }
 
     /// y <- the fifth-order result; k_7 = f(t_next, y_new) is the next k_1.

@@ -348,11 +348,7 @@ impl<S: OdeSystem> EmbeddedMethod<S> for Dop853 {
         let denominator = sum5 + 0.01 * sum3;
         let denominator = if denominator > 0.0 { denominator } else { 1.0 };
         let norm = h.abs() * sum5 / (denominator * y.len().max(1) as f64).sqrt();
-        Ok(if norm.is_finite() {
-            norm
-        } else {
-            f64::INFINITY
-        })
+        Ok(norm)
     }
 
     /// y <- the order-8 result; k_1 at the new point is computed when the

@@ -309,11 +309,7 @@ impl<S: ColumnJacobian> EmbeddedMethod<S> for RosenbrockW {
             return Ok(f64::INFINITY);
         }
         let norm = (sum / n.max(1) as f64).sqrt();
-        Ok(if norm.is_finite() {
-            norm
-        } else {
-            f64::INFINITY
-        })
+        Ok(norm)
     }
 
     /// y <- the order-3 result; f and A are due at the new state.

@@ -121,7 +121,7 @@ pub(super) trait EmbeddedMethod<S: OdeSystem> {
 
     /// Attempts the step from (`t`, `y`) to `t_next` = `t` + `h` and
     /// returns the scaled error norm (infinite when a stage or the result
-    /// is not finite).
+    /// is not finite; [`drive`] takes a NaN norm as infinite).
     fn attempt(
         &mut self,
         sys: &mut S,
@@ -250,6 +250,9 @@ fn drive<S: OdeSystem, M: EmbeddedMethod<S>>(
             return Err(AdaptiveError::StepSizeTooSmall { t: t_cur, h: h_try });
         }
         let err = method.attempt(sys, tol, t_cur, t_next, y, h_try)?;
+        // A NaN norm (a NaN stage that the method's own check missed, or
+        // inf / inf) is a failed step like an infinite one.
+        let err = if err.is_nan() { f64::INFINITY } else { err };
         if err <= 1.0 {
             method.counts_mut().accepted += 1;
             method.accept(y);
