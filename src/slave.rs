@@ -123,10 +123,13 @@ impl<T: TailTable> Slave for FishSlaveOf<T> {
     /// (in the order of the derivatives), those on the inputs to the input
     /// direction (every binding of an input is a plain copy of one field,
     /// so reading a copy of the values with the inputs replaced by their
-    /// seeds gives the direction), and every unknown is read from the
-    /// derivative of the outputs written by the output bindings (plain
-    /// copies too), in Model Exchange with the state variables' own
-    /// direction, as [`ModelExchange::outputs`] writes the states. The
+    /// seeds gives the direction), and every unknown is the derivative
+    /// part of its output binding applied to the model's outputs in dual
+    /// numbers (so that a binding that rotates or multiplies outputs, such
+    /// as the trailing edge's earth-frame position, is differentiated, not
+    /// applied to the derivatives), in Model Exchange with the state
+    /// variables' own direction, as [`ModelExchange::outputs`] writes the
+    /// states. The
     /// time is not read (the dynamics are autonomous), and nothing of the
     /// model changes: the call is a pure query.
     fn directional_derivative(
@@ -163,7 +166,7 @@ impl<T: TailTable> Slave for FishSlaveOf<T> {
             .directional_derivative(&inputs, &dy, &du)
             .map_err(step_error)?;
         let mut out = values.clone();
-        T::write_outputs(&tangent.derivative, &mut out);
+        T::write_outputs_as(&tangent.outputs, |v| v.eps, &mut out);
         if interface == Interface::ModelExchange {
             write_states::<T>(&dy, &mut out);
         }

@@ -14,7 +14,7 @@
 //! for n links; the packager builds its archive with `--links n`.
 
 use crate::model::tail::Link;
-use crate::model::{Inputs, Outputs, Params};
+use crate::model::{Inputs, Outputs, Params, Real};
 use fmi_layer::slave::Values;
 use fmi_layer::variables::{BaseUnit, DisplayUnit, LogCategory, ModelInfo, Unit};
 
@@ -79,8 +79,21 @@ pub trait TailTable: std::fmt::Debug + Clone + Send + 'static {
     fn read_inputs(values: &Values, inputs: &mut Inputs);
     /// Sets every input to its time derivative (fmi2SetRealInputDerivatives).
     fn read_input_derivatives(values: &Values, rates: &mut Inputs);
+    /// Writes every output and local into `values`, each binding applied
+    /// to `outputs` in the evaluation's scalar `S` and taken to a Real by
+    /// `part`: for a dual number's derivative part, the binding's own
+    /// derivative (a rotation or a product of outputs is differentiated,
+    /// not applied to the derivatives).
+    fn write_outputs_as<S: Real>(
+        outputs: &Outputs<S>,
+        part: impl Fn(S) -> f64,
+        values: &mut Values,
+    );
+
     /// Writes every output and local into `values`.
-    fn write_outputs(outputs: &Outputs, values: &mut Values);
+    fn write_outputs(outputs: &Outputs, values: &mut Values) {
+        Self::write_outputs_as(outputs, Real::re, values);
+    }
 }
 
 /// The table of the fish with the number of links its name says.

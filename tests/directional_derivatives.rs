@@ -39,6 +39,7 @@
 
 mod common;
 
+use fish::model::tail::Link;
 use fish::model::{Fish, Inputs, Outputs, Params};
 
 /// Every scalar an unknown can be: dy/dt, then the outputs, in groups of
@@ -139,7 +140,7 @@ fn check_columns(fish: &mut Fish, inputs: &Inputs, label: &str) -> f64 {
             .directional_derivative(inputs, &dy, &du)
             .expect("differentiates");
         // The value parts are the f64 evaluation, to rounding.
-        for (g, (dual, plain)) in unknowns(&t.value).iter().zip(&f64_values).enumerate() {
+        for (g, (dual, plain)) in unknowns(&t.value()).iter().zip(&f64_values).enumerate() {
             let scale = plain.iter().fold(0.0f64, |a, v| a.max(v.abs()));
             for (a, b) in dual.iter().zip(plain) {
                 assert!(
@@ -148,7 +149,7 @@ fn check_columns(fish: &mut Fish, inputs: &Inputs, label: &str) -> f64 {
                 );
             }
         }
-        let exact = unknowns(&t.derivative);
+        let exact = unknowns(&t.derivative());
         let h = 1e-5 * known_value(&y, inputs, k).abs().max(1.0);
         let at = |d: f64, fish: &mut Fish| {
             let (y, u) = moved(&y, inputs, k, d);
@@ -204,7 +205,11 @@ fn swimming_inputs() -> Inputs {
 /// A fish after `t` seconds of swimming with `inputs`, tilted in roll and
 /// pitch so that no state is zero.
 fn swimmer(inputs: &Inputs, t: f64) -> Fish {
-    let mut fish = Fish::new(Params::DEFAULT).expect("valid");
+    swimmer_with(Fish::new(Params::DEFAULT).expect("valid"), inputs, t)
+}
+
+/// `fish` after `t` seconds of swimming with `inputs`, tilted as [`swimmer`].
+fn swimmer_with(mut fish: Fish, inputs: &Inputs, t: f64) -> Fish {
     fish.advance(inputs, t).expect("swims");
     let mut y = fish.state().to_vec();
     y[3] += 0.05;
@@ -218,6 +223,18 @@ fn the_jacobian_of_steady_swimming_is_the_central_differences() {
     let inputs = swimming_inputs();
     let mut fish = swimmer(&inputs, 3.0);
     assert!(check_columns(&mut fish, &inputs, "swimming") <= 1.0);
+}
+
+#[test]
+fn the_jacobian_of_a_three_link_tail_is_the_central_differences() {
+    // The three-link fish of fish3links.fmu (the paper's tail shared
+    // equally), whose cond(M) bounds the rounding term that
+    // python/tests/test_directional_derivatives.py allows for that archive.
+    let inputs = swimming_inputs();
+    let links = Link::uniform_tail(&Params::DEFAULT, 3);
+    let fish = Fish::with_links(Params::DEFAULT, &links).expect("valid");
+    let mut fish = swimmer_with(fish, &inputs, 3.0);
+    assert!(check_columns(&mut fish, &inputs, "three links") <= 1.0);
 }
 
 #[test]
@@ -248,10 +265,10 @@ fn the_jacobian_at_the_servo_voltage_limit_is_the_central_differences() {
     assert_eq!(v, -inputs.servo_voltage, "servo 1 saturated");
     let (dy, du) = moved(&vec![0.0; y.len()], &Inputs::CONSTANT, y.len() + 2, 1.0);
     let t = fish.directional_derivative(&inputs, &dy, &du).unwrap();
-    assert_eq!(t.derivative.joint(0).servo.voltage, -1.0, "dV/dsupply");
+    assert_eq!(t.derivative().joint(0).servo.voltage, -1.0, "dV/dsupply");
     let (dy, du) = moved(&vec![0.0; y.len()], &Inputs::CONSTANT, 12, 1.0);
     let t = fish.directional_derivative(&inputs, &dy, &du).unwrap();
-    assert_eq!(t.derivative.joint(0).servo.voltage, 0.0, "dV/dtheta1");
+    assert_eq!(t.derivative().joint(0).servo.voltage, 0.0, "dV/dtheta1");
     assert!(check_columns(&mut fish, &inputs, "saturated") <= 1.0);
 }
 

@@ -1,4 +1,5 @@
-"""Linearisation of fish.fmu from its exact directional derivatives.
+"""Linearisation of fish.fmu (or any of its archives: the n-link fish,
+fish_fmi3.fmu) from its exact directional derivatives.
 
 ``python -m fishtools.linearize`` swims the fish (Co-Simulation) to a state
 of steady swimming, hands that state to a Model Exchange instance and builds
@@ -51,15 +52,13 @@ from dataclasses import dataclass
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Model, FMU2Slave
+from fmpy.fmi3 import FMU3Model, FMU3Slave
 from scipy.linalg import expm
 
 from .fmu import resolve_fmu
 
 #: Inputs of the linear model (the B and D columns).
 INPUTS = ["tail_offset", "servo_voltage", "tbf", "amplitude_scale", "wavelength", "ballast"]
-#: Outputs of the linear model (the C and D rows).
-OUTPUTS = ["thrust", "side_force", "yaw_moment", "speed", "theta1", "theta2",
-           "servo_torque1", "servo_current1", "electrical_power"]
 #: Internal step of the FMU's RK4 (the default ``internal_step``) [s].
 RK4_STEP = 1e-3
 
@@ -96,24 +95,62 @@ class Linearization:
         return dx, self.C @ dx + self.D[:, k] * du
 
 
-class ModelExchange:
-    """A Model Exchange instance of fish.fmu in Continuous-time mode."""
+class _Instance:
+    """One instance of the archive through fmpy, FMI 2.0 or 3.0 alike (the
+    version is the model description's): the calls this module makes, under
+    one name each."""
 
-    def __init__(self, path, start_values: dict):
+    def __init__(self, path, interface: str, start_values: dict, name: str):
         self.md = read_model_description(str(path))
+        self.fmi3 = self.md.fmiVersion.startswith("3")
         self.dir = extract(str(path))
         self.vars = {v.name: v for v in self.md.modelVariables}
-        self.fmu = FMU2Model(guid=self.md.guid, unzipDirectory=self.dir,
-                             modelIdentifier=self.md.modelExchange.modelIdentifier,
-                             instanceName="linearize")
+        kind = {("me", False): FMU2Model, ("cs", False): FMU2Slave,
+                ("me", True): FMU3Model, ("cs", True): FMU3Slave}[(interface, self.fmi3)]
+        info = self.md.modelExchange if interface == "me" else self.md.coSimulation
+        guid = self.md.instantiationToken if self.fmi3 else self.md.guid
+        self.fmu = kind(guid=guid, unzipDirectory=self.dir,
+                        modelIdentifier=info.modelIdentifier, instanceName=name)
         self.fmu.instantiate()
-        self.fmu.setupExperiment(startTime=0.0)
-        set_values(self.fmu, self.vars, start_values)
-        self.fmu.enterInitializationMode()
+        if not self.fmi3:
+            self.fmu.setupExperiment(startTime=0.0)
+        self.set_reals([self.vr(n) for n in start_values], [float(v) for v in start_values.values()])
+        if self.fmi3:
+            self.fmu.enterInitializationMode(startTime=0.0)
+        else:
+            self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
+
+    def vr(self, name: str) -> int:
+        return self.vars[name].valueReference
+
+    def set_reals(self, vrs: list[int], values: list[float]) -> None:
+        (self.fmu.setFloat64 if self.fmi3 else self.fmu.setReal)(vrs, values)
+
+    def get_reals(self, vrs: list[int]) -> np.ndarray:
+        return np.array((self.fmu.getFloat64 if self.fmi3 else self.fmu.getReal)(vrs))
+
+    def get(self, names: list[str]) -> np.ndarray:
+        return self.get_reals([self.vr(n) for n in names])
+
+    def dd(self, unknowns: list[int], knowns: list[int], seeds) -> np.ndarray:
+        return np.array(self.fmu.getDirectionalDerivative(unknowns, knowns, list(seeds)))
+
+    def close(self) -> None:
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
+class ModelExchange(_Instance):
+    """A Model Exchange instance of the archive in Continuous-time mode."""
+
+    def __init__(self, path, start_values: dict):
+        super().__init__(path, "me", start_values, "linearize")
         while True:
-            info = self.fmu.newDiscreteStates()
-            if not info[0]:
+            pending = (self.fmu.updateDiscreteStates()[0] if self.fmi3
+                       else self.fmu.newDiscreteStates()[0])
+            if not pending:
                 break
         self.fmu.enterContinuousTimeMode()
         self.der_vrs = [d.variable.valueReference for d in self.md.derivatives]
@@ -121,22 +158,21 @@ class ModelExchange:
         self.states = [d.variable.derivative.name for d in self.md.derivatives]
         self.nx = len(self.der_vrs)
 
-    def vr(self, name: str) -> int:
-        return self.vars[name].valueReference
-
     def set_point(self, t: float, x: np.ndarray) -> None:
         self.fmu.setTime(t)
         self.fmu.setContinuousStates((ctypes_real * self.nx)(*x), self.nx)
 
     def derivatives(self) -> np.ndarray:
         dx = (ctypes_real * self.nx)()
-        self.fmu.getDerivatives(dx, self.nx)
+        if self.fmi3:
+            self.fmu.getContinuousStateDerivatives(dx, self.nx)
+        else:
+            self.fmu.getDerivatives(dx, self.nx)
         return np.array(dx[:])
 
-    def dd(self, unknowns: list[int], knowns: list[int], seeds) -> np.ndarray:
-        return np.array(self.fmu.getDirectionalDerivative(unknowns, knowns, list(seeds)))
-
-    def linearize(self, t0: float, x0: np.ndarray, inputs=INPUTS, outputs=OUTPUTS) -> Linearization:
+    def linearize(self, t0: float, x0: np.ndarray, inputs=INPUTS, outputs=None) -> Linearization:
+        """A, B, C, D at (t0, x0); ``outputs`` every Real output by default."""
+        outputs = real_outputs(self.md) if outputs is None else outputs
         self.set_point(t0, x0)
         out_vrs = [self.vr(n) for n in outputs]
         in_vrs = [self.vr(n) for n in inputs]
@@ -147,7 +183,7 @@ class ModelExchange:
         return Linearization(t0, x0.copy(), a, b, c, d, self.states, list(inputs), list(outputs))
 
     def tangent_step(self, t0: float, x0: np.ndarray, input_name: str, du: float,
-                     horizon: float, outputs=OUTPUTS) -> tuple[np.ndarray, np.ndarray]:
+                     horizon: float, outputs: list[str]) -> tuple[np.ndarray, np.ndarray]:
         """(dx, dy) at ``horizon`` after the step ``du`` on ``input_name``
         by the tangent model along the orbit (module doc): RK4 with step
         :data:`RK4_STEP` on the nominal state and its tangent together."""
@@ -172,59 +208,50 @@ class ModelExchange:
         dy = self.dd([self.vr(n) for n in outputs], knowns, list(dx) + [du])
         return dx, dy
 
-    def close(self) -> None:
-        self.fmu.terminate()
-        self.fmu.freeInstance()
-        shutil.rmtree(self.dir, ignore_errors=True)
+
+from ctypes import c_double as ctypes_real  # noqa: E402  (fmi2Real, fmi3Float64)
 
 
-from ctypes import c_double as ctypes_real  # noqa: E402  (fmi2Real)
+def real_outputs(md) -> list[str]:
+    """The names of every Real (Float64) output of the model description, in
+    its order."""
+    return [u.variable.name for u in md.outputs if u.variable.type in ("Real", "Float64")]
 
 
-def set_values(fmu, variables: dict, values: dict) -> None:
-    for name, value in values.items():
-        fmu.setReal([variables[name].valueReference], [float(value)])
-
-
-class CoSimulation:
-    """A Co-Simulation instance of fish.fmu that swims to ``t0`` and then
+class CoSimulation(_Instance):
+    """A Co-Simulation instance of the archive that swims to ``t0`` and then
     runs steps of the inputs from the FMU state saved there."""
 
     def __init__(self, path, start_values: dict, t0: float):
-        self.md = read_model_description(str(path))
-        self.dir = extract(str(path))
-        self.vars = {v.name: v for v in self.md.modelVariables}
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier,
-                             instanceName="swim")
-        self.fmu.instantiate()
-        self.fmu.setupExperiment(startTime=0.0)
-        set_values(self.fmu, self.vars, start_values)
-        self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
+        super().__init__(path, "cs", start_values, "swim")
         t, h = 0.0, 0.01
         while t < t0 - 1e-9:
-            self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            self.step(t, h)
             t = round(t + h, 9)
         self.t0 = t
         self.start_values = start_values
-        self.saved = self.fmu.getFMUstate()
+        self.saved = self.save()
 
-    def get(self, names: list[str]) -> np.ndarray:
-        return np.array(self.fmu.getReal([self.vars[n].valueReference for n in names]))
+    def step(self, t: float, h: float) -> None:
+        self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+
+    def save(self):
+        return self.fmu.getFMUState() if self.fmi3 else self.fmu.getFMUstate()
+
+    def restore(self, state=None) -> None:
+        state = self.saved if state is None else state
+        (self.fmu.setFMUState if self.fmi3 else self.fmu.setFMUstate)(state)
 
     def run(self, input_name: str, value: float, horizon: float, names: list[str]) -> np.ndarray:
         """``names`` at t0 + horizon with ``input_name`` = ``value`` from t0."""
-        self.fmu.setFMUstate(self.saved)
-        self.fmu.setReal([self.vars[input_name].valueReference], [value])
-        self.fmu.doStep(currentCommunicationPoint=self.t0, communicationStepSize=horizon)
+        self.restore()
+        self.set_reals([self.vr(input_name)], [value])
+        self.step(self.t0, horizon)
         return self.get(names)
 
     def close(self) -> None:
-        self.fmu.freeFMUstate(self.saved)
-        self.fmu.terminate()
-        self.fmu.freeInstance()
-        shutil.rmtree(self.dir, ignore_errors=True)
+        (self.fmu.freeFMUState if self.fmi3 else self.fmu.freeFMUstate)(self.saved)
+        super().close()
 
 
 @dataclass
@@ -254,13 +281,16 @@ def check_step(path, start_values: dict, t0: float, input_name: str, du: float,
     try:
         x0 = cs.get(me.states)
         lin = me.linearize(cs.t0, x0)
-        names = me.states + OUTPUTS
+        # The outputs that are not states too (x, ..., theta2 are both).
+        outputs = [n for n in lin.outputs if n not in me.states]
+        names = me.states + outputs
         u0 = float(cs.get([input_name])[0])
         base = cs.run(input_name, u0, horizon, names)
         one = cs.run(input_name, u0 + du, horizon, names) - base
         two = cs.run(input_name, u0 + 2 * du, horizon, names) - base
-        dx, dy = me.tangent_step(cs.t0, x0, input_name, du, horizon)
+        dx, dy = me.tangent_step(cs.t0, x0, input_name, du, horizon, outputs)
         fx, fy = lin.frozen_step(INPUTS.index(input_name), du, horizon)
+        fy = fy[[lin.outputs.index(n) for n in outputs]]
         rounding = 1e3 * np.finfo(float).eps * np.maximum(np.abs(base), 1e-300)
         check = StepCheck(names, one, np.concatenate([dx, dy]), np.concatenate([fx, fy]),
                           np.abs(two - 2 * one) + rounding)

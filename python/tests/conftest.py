@@ -40,3 +40,28 @@ def controller_path(fmu_path) -> Path:
         assert path.is_file(), f"CONTROLLER_FMU={named} does not exist"
         return path
     return build_fmu(model="controller")
+
+
+@pytest.fixture(scope="session")
+def fmi3_path() -> Path:
+    """fish_fmi3.fmu: ``FISH_FMI3_FMU``, else built with the packager."""
+    named = os.environ.get("FISH_FMI3_FMU")
+    if named:
+        path = Path(named)
+        assert path.is_file(), f"FISH_FMI3_FMU={named} does not exist"
+        return path
+    return build_fmu(model="fish_fmi3")
+
+
+@pytest.fixture(scope="session")
+def link_archive():
+    """``link_archive(n)``: the fish with n tail links, ``fish<n>links.fmu``,
+    built once per session for linux64 (``--links n``)."""
+    built: dict[int, Path] = {}
+
+    def archive(n: int) -> Path:
+        if n not in built:
+            built[n] = build_fmu(links=n, platforms=["linux64"])
+        return built[n]
+
+    return archive

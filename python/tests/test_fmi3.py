@@ -24,16 +24,6 @@ from fmpy.validation import validate_fmu
 from fishtools.fmu import build_fmu
 
 
-@pytest.fixture(scope="module")
-def fmi3_path() -> Path:
-    named = os.environ.get("FISH_FMI3_FMU")
-    if named:
-        path = Path(named)
-        assert path.is_file(), f"FISH_FMI3_FMU={named} does not exist"
-        return path
-    return build_fmu(model="fish_fmi3")
-
-
 def test_the_archive_validates_and_is_fmi3(fmi3_path):
     assert fmi3_path.name == "fish_fmi3.fmu"
     assert validate_fmu(str(fmi3_path)) == []

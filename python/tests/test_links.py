@@ -22,7 +22,7 @@ from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
 from fishtools.analysis import body_length
-from fishtools.fmu import FishFMU, build_fmu
+from fishtools.fmu import FishFMU
 from fishtools.sweep import Point, Settings, steady_speed
 
 LINKS = (1, 3, 4)
@@ -34,9 +34,9 @@ PER_JOINT = ("theta{j}", "theta{j}_ref", "servo_torque{j}", "servo_current{j}",
 
 
 @pytest.fixture(scope="module")
-def archives(fmu_path) -> dict:
+def archives(fmu_path, link_archive) -> dict:
     """{n: path} for n = 1, 3, 4, freshly built, and fish.fmu as n = 2."""
-    built = {n: build_fmu(links=n, platforms=["linux64"]) for n in LINKS}
+    built = {n: link_archive(n) for n in LINKS}
     built[2] = fmu_path
     return built
 

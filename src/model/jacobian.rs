@@ -20,17 +20,31 @@ use super::layout::Layout;
 use super::outputs::{JointOutput, Outputs};
 use super::workspace::Workspace;
 
-/// What one directional derivative gives: the outputs at the point (the
-/// value parts, equal to an `f64` evaluation) and their derivatives along
-/// the direction, both with the state ([`Outputs::state`]) and dy/dt
-/// ([`Outputs::state_rate`]).
+/// What one directional derivative gives: the outputs, with the state
+/// ([`Outputs::state`]) and dy/dt ([`Outputs::state_rate`]), evaluated on
+/// dual numbers: each value's real part is the output at the point (equal
+/// to an `f64` evaluation), its derivative part the output's derivative
+/// along the direction. Whatever is computed from the outputs is computed
+/// from these dual values, so that its derivative is differentiated too
+/// (the FMU's output variables: [`crate::table::TailTable::write_outputs_as`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tangent {
-    /// The outputs, the state and dy/dt at the point.
-    pub value: Outputs,
-    /// Their derivatives along the direction: `state` is the direction of
-    /// the state itself, `state_rate` the derivative of dy/dt.
-    pub derivative: Outputs,
+    /// The outputs in dual numbers: `state` carries the direction of the
+    /// state itself, `state_rate` the derivative of dy/dt.
+    pub outputs: Outputs<Dual64>,
+}
+
+impl Tangent {
+    /// The outputs at the point (the value parts).
+    pub fn value(&self) -> Outputs {
+        self.outputs.map(|v| v.re)
+    }
+
+    /// The derivatives of the outputs' own fields along the direction (the
+    /// derivative parts).
+    pub fn derivative(&self) -> Outputs {
+        self.outputs.map(|v| v.eps)
+    }
 }
 
 /// The directional derivative at state `y` (time `t`, which only labels
@@ -83,8 +97,5 @@ pub(super) fn directional_derivative(
     record.time = t;
     record.state = y_dual;
     record.state_rate = rate;
-    Ok(Tangent {
-        value: record.map(|v| v.re),
-        derivative: record.map(|v| v.eps),
-    })
+    Ok(Tangent { outputs: record })
 }

@@ -136,19 +136,19 @@ impl<S: Real> Outputs<S> {
     }
 }
 
-impl Outputs {
+impl<S: Real> Outputs<S> {
     /// Thrust: reactive force along the head's x axis, forward positive \[N\].
-    pub fn thrust(&self) -> f64 {
+    pub fn thrust(&self) -> S {
         self.reactive[0]
     }
 
     /// Side force: reactive force along the head's y axis \[N\].
-    pub fn side_force(&self) -> f64 {
+    pub fn side_force(&self) -> S {
         self.reactive[1]
     }
 
     /// Yaw moment of the reactive forces about the head's z axis \[N m\].
-    pub fn yaw_moment(&self) -> f64 {
+    pub fn yaw_moment(&self) -> S {
         self.reactive[5]
     }
 
@@ -156,19 +156,19 @@ impl Outputs {
     /// `p_TE = p_head + J1(phi, theta, psi) r_TE`, with `r_TE` the tail tip
     /// in the head frame (Fossen 2021, eq. 2.18) and `p_head`, the angles
     /// from `eta`.
-    pub fn tail_tip_earth(&self) -> Vector3<f64> {
+    pub fn tail_tip_earth(&self) -> Vector3<S> {
         let e = &self.eta;
         Vector3::new(e[0], e[1], e[2]) + kinematics::rzyx(e[3], e[4], e[5]) * self.tail_tip
     }
 
     /// Component `k` of the state vector y ([`Outputs::state`]; 0 past its end).
-    pub fn state_at(&self, k: usize) -> f64 {
-        self.state.get(k).copied().unwrap_or_default()
+    pub fn state_at(&self, k: usize) -> S {
+        self.state.get(k).copied().unwrap_or(S::zero())
     }
 
     /// Component `k` of dy/dt ([`Outputs::state_rate`]; 0 past its end).
-    pub fn rate_at(&self, k: usize) -> f64 {
-        self.state_rate.get(k).copied().unwrap_or_default()
+    pub fn rate_at(&self, k: usize) -> S {
+        self.state_rate.get(k).copied().unwrap_or(S::zero())
     }
 
     /// Index in y of joint `i`'s angle (0 at the head).
@@ -188,7 +188,7 @@ impl Outputs {
 
     /// Joint `i` (0 at the head), or a joint at rest where the tail has
     /// fewer: a table that names more joints than the tail has reads zeros.
-    pub fn joint(&self, i: usize) -> JointOutput {
+    pub fn joint(&self, i: usize) -> JointOutput<S> {
         self.joints.get(i).copied().unwrap_or_default()
     }
 }

@@ -75,6 +75,53 @@ macro_rules! vrs {
 /// assert_eq!(values.real(Var::Y2.vr()), 9.0);
 /// ```
 ///
+/// With `=> Parameters, Inputs, Outputs<S> where S: Bound`, the outputs are
+/// a struct generic over the model's scalar, every output and local binding
+/// reads an `S` from `&Outputs<S>`, and the enum gets `write_outputs_as`
+/// instead of `write_outputs`: each value taken to a Real by a function of
+/// the caller's (the value itself; for a model evaluated on dual numbers,
+/// the derivative part, so that what a binding computes from the outputs
+/// is differentiated along with them).
+///
+/// ```
+/// use fmi_layer::slave::Values;
+/// use fmi_layer::variables::Variable;
+/// /// A scalar and its derivative along one direction (a dual number).
+/// #[derive(Clone, Copy)]
+/// struct Dual { re: f64, eps: f64 }
+/// trait Number: Copy + std::ops::Mul<Output = Self> {}
+/// impl Number for f64 {}
+/// impl Number for Dual {}
+/// impl std::ops::Mul for Dual {
+///     type Output = Dual;
+///     fn mul(self, o: Dual) -> Dual {
+///         Dual { re: self.re * o.re, eps: self.eps * o.re + self.re * o.eps }
+///     }
+/// }
+/// struct P;
+/// struct In;
+/// struct Out<S> { y: S }
+/// fmi_layer::define_variables! {
+///     /// The example's variables.
+///     pub enum Var: SQUARES => P, In, Out<S> where S: Number {
+///         Y = Variable::real_output("y") => output(|o| o.y),
+///         Y2 = Variable::real_local("y2") => local(|o| o.y * o.y),
+///     }
+/// }
+/// # let info = fmi_layer::variables::ModelInfo {
+/// #     model_name: "sq", model_identifier: "sq", description: "", version: "1",
+/// #     variables: SQUARES, units: &[], log_categories: &[],
+/// #     default_experiment: fmi_layer::variables::DefaultExperiment {
+/// #         start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
+/// #     can_interpolate_inputs: false, max_output_derivative_order: 0 };
+/// let mut values = Values::at_start(&info);
+/// Var::write_outputs_as(&Out { y: 3.0 }, |v| v, &mut values);
+/// assert_eq!(values.real(Var::Y2.vr()), 9.0);
+/// // d(y^2) = 2 y dy: the binding differentiated, not applied to dy.
+/// Var::write_outputs_as(&Out { y: Dual { re: 3.0, eps: 1.0 } }, |v| v.eps, &mut values);
+/// assert_eq!(values.real(Var::Y2.vr()), 6.0);
+/// ```
+///
 /// A binding whose kind is not the variable's causality does not compile:
 ///
 /// ```compile_fail
@@ -106,8 +153,55 @@ macro_rules! vrs {
 macro_rules! define_variables {
     (
         $(#[$meta:meta])*
+        $vis:vis enum $Enum:ident : $TABLE:ident => $P:ty, $I:ty, $O:ty where $S:ident : $Bound:path {
+            $( $(#[$vmeta:meta])* $Var:ident = $def:expr => $kind:ident ( $($bind:tt)* ) ),* $(,)?
+        }
+    ) => {
+        $crate::define_variables! {
+            @bound $(#[$meta])* $vis enum $Enum : $TABLE => $P, $I {
+                $( $(#[$vmeta])* $Var = $def => $kind ( $($bind)* ) ),*
+            }
+        }
+
+        impl $Enum {
+            /// Writes every output and every local into `values`: what its
+            /// binding reads from `source`, the model's outputs in the
+            /// scalar `S`, taken to a Real by `part` (the value itself, or
+            /// the part of it that a model's own scalar carries, such as
+            /// the derivative part of a dual number).
+            pub fn write_outputs_as<$S: $Bound>(
+                source: &$O,
+                part: impl Fn($S) -> f64,
+                values: &mut $crate::slave::Values,
+            ) {
+                $( $crate::__binding!(@output_as [$kind($($bind)*)] $O, $S, $Enum::$Var, source, part, values); )*
+            }
+        }
+    };
+    (
+        $(#[$meta:meta])*
         $vis:vis enum $Enum:ident : $TABLE:ident => $P:ty, $I:ty, $O:ty {
             $( $(#[$vmeta:meta])* $Var:ident = $def:expr => $kind:ident ( $($bind:tt)* ) ),* $(,)?
+        }
+    ) => {
+        $crate::define_variables! {
+            @bound $(#[$meta])* $vis enum $Enum : $TABLE => $P, $I {
+                $( $(#[$vmeta])* $Var = $def => $kind ( $($bind)* ) ),*
+            }
+        }
+
+        impl $Enum {
+            /// Writes every output and every local into `values`, read from
+            /// `source` as its binding says.
+            pub fn write_outputs(source: &$O, values: &mut $crate::slave::Values) {
+                $( $crate::__binding!(@output [$kind($($bind)*)] $O, $Enum::$Var, source, values); )*
+            }
+        }
+    };
+    (
+        @bound $(#[$meta:meta])*
+        $vis:vis enum $Enum:ident : $TABLE:ident => $P:ty, $I:ty {
+            $( $(#[$vmeta:meta])* $Var:ident = $def:expr => $kind:ident ( $($bind:tt)* ) ),*
         }
     ) => {
         $crate::define_variables! {
@@ -134,12 +228,6 @@ macro_rules! define_variables {
             /// the input's time derivative (fmi2SetRealInputDerivatives).
             pub fn read_input_derivatives(values: &$crate::slave::Values, target: &mut $I) {
                 $( $crate::__binding!(@input [$kind($($bind)*)] derivative, $Enum::$Var, values, target); )*
-            }
-
-            /// Writes every output and every local into `values`, read from
-            /// `source` as its binding says.
-            pub fn write_outputs(source: &$O, values: &mut $crate::slave::Values) {
-                $( $crate::__binding!(@output [$kind($($bind)*)] $O, $Enum::$Var, source, values); )*
             }
         }
 
@@ -198,53 +286,31 @@ macro_rules! __binding {
         let read: fn(&$O) -> _ = $read;
         $crate::slave::Scalar::write(read($source), $values, $var.vr());
     }};
-    (@output [local($read:expr)] $O:ty, $var:expr, $source:ident, $values:ident) => {{
-        let read: fn(&$O) -> _ = $read;
-        $crate::slave::Scalar::write(read($source), $values, $var.vr());
-    }};
+    (@output [local($read:expr)] $O:ty, $var:expr, $source:ident, $values:ident) => {
+        $crate::__binding!(@output [output($read)] $O, $var, $source, $values)
+    };
     (@output [$kind:ident($($other:tt)*)] $($rest:tt)*) => {};
-    (@check [parameter] $var:ident, $def:expr) => {
+    (@output_as [output($read:expr)] $O:ty, $S:ident, $var:expr, $source:ident, $part:ident, $values:ident) => {{
+        let read: fn(&$O) -> $S = $read;
+        $values.set_real($var.vr(), $part(read($source)));
+    }};
+    (@output_as [local($read:expr)] $O:ty, $S:ident, $var:expr, $source:ident, $part:ident, $values:ident) => {
+        $crate::__binding!(@output_as [output($read)] $O, $S, $var, $source, $part, $values)
+    };
+    (@output_as [$kind:ident($($other:tt)*)] $($rest:tt)*) => {};
+    (@check [$kind:ident] $var:ident, $def:expr) => {
         assert!(
             matches!({
                 // A const item, so that the definition's dependency lists
                 // (`vrs!`) are promoted to statics as in the table.
                 const DEF: $crate::variables::Variable = $def;
                 DEF.causality
-            }, $crate::variables::Causality::Parameter),
-            concat!(stringify!($var), " is bound as a parameter but is not one")
+            }, $crate::__binding!(@causality $kind)),
+            concat!(stringify!($var), " is bound as ", stringify!($kind), " but is not one")
         );
     };
-    (@check [input] $var:ident, $def:expr) => {
-        assert!(
-            matches!({
-                // A const item, so that the definition's dependency lists
-                // (`vrs!`) are promoted to statics as in the table.
-                const DEF: $crate::variables::Variable = $def;
-                DEF.causality
-            }, $crate::variables::Causality::Input),
-            concat!(stringify!($var), " is bound as an input but is not one")
-        );
-    };
-    (@check [output] $var:ident, $def:expr) => {
-        assert!(
-            matches!({
-                // A const item, so that the definition's dependency lists
-                // (`vrs!`) are promoted to statics as in the table.
-                const DEF: $crate::variables::Variable = $def;
-                DEF.causality
-            }, $crate::variables::Causality::Output),
-            concat!(stringify!($var), " is bound as an output but is not one")
-        );
-    };
-    (@check [local] $var:ident, $def:expr) => {
-        assert!(
-            matches!({
-                // A const item, so that the definition's dependency lists
-                // (`vrs!`) are promoted to statics as in the table.
-                const DEF: $crate::variables::Variable = $def;
-                DEF.causality
-            }, $crate::variables::Causality::Local),
-            concat!(stringify!($var), " is bound as a local but is not one")
-        );
-    };
+    (@causality parameter) => { $crate::variables::Causality::Parameter };
+    (@causality input) => { $crate::variables::Causality::Input };
+    (@causality output) => { $crate::variables::Causality::Output };
+    (@causality local) => { $crate::variables::Causality::Local };
 }
