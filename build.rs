@@ -7,15 +7,16 @@
 //!
 //! rustc exports every `#[no_mangle]` item of every crate linked into a
 //! cdylib. fmi-sys carries one (`callback_log`, a helper for importers), so
-//! rustc's own version script lists it beside the 34 `fmi2*` functions. The
+//! rustc's own version script lists it beside the `fmi2*` functions. The
 //! second version script `fmu/exports.map` names it local. Two version
 //! scripts are merged by LLVM's lld (explicit `local` wins) and the last one
 //! is taken by zig's linker (the map is complete on its own), but GNU ld
 //! refuses two anonymous scripts, so the link names lld instead of taking
 //! whichever linker the toolchain defaults to (rustup's rustc defaults to
-//! its bundled rust-lld, Debian's to GNU ld). fish.so then exports the 34
-//! `fmi2*` functions and nothing else (checked on the shipped binaries by
-//! the packager and python/tests/test_platforms.py).
+//! its bundled rust-lld, Debian's to GNU ld). fish.so then exports the
+//! `fmi2*` functions of `fmi_layer::FMI2_FUNCTIONS` and `FMI2_ME_FUNCTIONS`
+//! (Co-Simulation and Model Exchange) and nothing else (checked on the
+//! shipped binaries by the packager and tests/platforms.rs).
 //!
 //! On Windows rustc writes a `.def` file of the exports and the MinGW linker
 //! takes no version script: fish.dll also exports `callback_log`.
