@@ -139,9 +139,14 @@ def grid(tbfs, wavelengths, voltages=(6.0,), params: dict | None = None) -> list
 
 
 def steady_speed(fish: FishFMU, point: Point, settings: Settings = Settings()) -> dict:
-    """Runs ``point`` from Reset until its speed settles; returns the row
-    of the CSV as a dict (speed [m/s], tail amplitude [m], electrical
-    and shaft power [W] over the last window, and how the run ended)."""
+    """Runs ``point`` from Reset until its speed settles; returns its row
+    as a dict: the CSV's :data:`COLUMNS` (speed [m/s], tail amplitude [m],
+    electrical power [W] over the last window, and how the run ended) and
+    ``shaft_power``, the mean mechanical power at the servos' shafts [W]
+    over the last window, which the CSV does not carry:
+    docs/scripts/links_study.py reads it from here, sampling 200 times
+    per cycle (``Settings.min_samples``), where the means of a saturating
+    servo's powers do not alias as they do at the sweep's 20."""
     if not (point.tbf > 0.0):
         raise ValueError(f"tbf = {point.tbf} Hz: a steady speed needs tail beats")
     period = 1.0 / point.tbf
