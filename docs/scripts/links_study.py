@@ -2,8 +2,8 @@
 links n = 1 to 8, through the archives fish<n>links.fmu (fish.fmu for
 n = 2), at the defaults (1 Hz, 0.74 m, 6 V) and at the servo limit
 (2.8 Hz), with the data-sheet servos and with ideal servos; writes
-docs/data/links_study.csv and prints the table of docs/MODEL.md
-(section 13, "The number of tail links").
+docs/data/links_study.csv and prints the table of
+docs/model/tail-links.md (docs/MODEL.md, section 13).
 
 Every n has the same fish: the paper's 0.44 m head and a 0.30 m, 0.25 kg
 tail in n equal links (fish.fmu's own links, 0.15 kg and 0.10 kg, are made
