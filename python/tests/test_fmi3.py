@@ -13,6 +13,8 @@ from __future__ import annotations
 import os
 import shutil
 import tempfile
+import xml.etree.ElementTree as ET
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -48,13 +50,46 @@ def test_it_has_fish_fmus_variables_and_guid(fmu_path, fmi3_path):
     types = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean", "String": "String"}
     for v2 in md2.modelVariables:
         v3 = by_name[v2.name]
-        assert v3.valueReference == v2.valueReference, v2.name
+        # FMI 3.0's value references are the one-based positions (the next
+        # test), FMI 2.0's the table's from 0: one more in fish_fmi3.fmu.
+        assert v3.valueReference == v2.valueReference + 1, v2.name
         assert v3.type == types[v2.type], v2.name
         assert (v3.causality, v3.variability) == (v2.causality, v2.variability), v2.name
         assert v3.start == v2.start, v2.name
         assert v3.unit == v2.unit, v2.name
     assert len(md3.derivatives) == len(md2.derivatives) == 17
     assert [u.variable.name for u in md3.outputs] == [u.variable.name for u in md2.outputs]
+
+
+def test_value_references_are_the_one_based_positions_as_omsimulator_reads_them(fmi3_path):
+    # OMSimulator 3.0 reads the ModelStructure's dependencies as FMI 2.0's
+    # one-based indices into ModelVariables, where FMI 3.0 has value
+    # references (docs/MASTERS.md): with every value reference equal to its
+    # variable's one-based position, both readings name the same variables.
+    with zipfile.ZipFile(fmi3_path) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    variables = list(root.find("ModelVariables"))
+    assert [int(v.get("valueReference")) for v in variables] == list(range(1, len(variables) + 1))
+    assert variables[-1].get("name") == "time"
+    by_vr = {int(v.get("valueReference")): v.get("name") for v in variables}
+    structure = list(root.find("ModelStructure"))
+    assert len(structure) > 40
+    for unknown in structure:
+        deps = [int(d) for d in unknown.get("dependencies", "").split()]
+        as_indices = [variables[d - 1].get("name") for d in deps]
+        assert as_indices == [by_vr[d] for d in deps], unknown.get("valueReference")
+    # thrust depends on tbf, the first variable: value reference 1, not 0.
+    thrust = next(u for u in structure if u.tag == "Output"
+                  and by_vr[int(u.get("valueReference"))] == "thrust")
+    assert "1" in thrust.get("dependencies").split()
+
+
+def test_value_reference_zero_is_unknown(fish3):
+    f = fish3.fmu
+    f.enterInitializationMode(startTime=0.0)
+    with pytest.raises(Exception):
+        f.getFloat64([0])
+    assert any("unknown value reference 0" in m for _, m in fish3.messages), fish3.messages
 
 
 def _same(r2, r3):
@@ -181,8 +216,8 @@ def test_directional_derivatives_are_fish_fmus_bit_for_bit(fmu_path, fish3):
         f2.doStep(t, h)
         f3.doStep(t, h)
         t += h
-    vr = fish3.vr
-    d2 = f2.getDirectionalDerivative([vr[n] for n in unknowns], [vr[n] for n in knowns], seed)
+    vr, vr2 = fish3.vr, {v.name: v.valueReference for v in md2.modelVariables}
+    d2 = f2.getDirectionalDerivative([vr2[n] for n in unknowns], [vr2[n] for n in knowns], seed)
     d3 = f3.getDirectionalDerivative([vr[n] for n in unknowns], [vr[n] for n in knowns], seed)
     assert np.array(d3).tobytes() == np.array(d2).tobytes()
     assert any(abs(d) > 1e-6 for d in d3)

@@ -43,6 +43,7 @@ use fish::table::MODEL_INFO;
 use fmi_layer::fmi_sys::fmi2::fmi2Status;
 use fmi_layer::fmi_sys::fmi3::*;
 use fmi_layer::fmi3::ffi as f;
+use fmi_layer::fmi3::fmi3_vr;
 use fmi_layer::fmi3::instance::time_vr;
 use fmi_layer::guid::guid_of;
 use fmi_layer::testing::floats::{next_down, next_up};
@@ -133,11 +134,12 @@ impl Input<'_> {
         })
     }
 
-    /// A value for variable `vr`: mostly in or at the edge of its range.
+    /// A value for variable `vr` (FMI 3.0 value reference): mostly in or
+    /// at the edge of its range.
     fn real_for(&mut self, vr: u32) -> Option<f64> {
-        let range = MODEL_INFO
-            .variables
-            .get(vr as usize)
+        let range = vr
+            .checked_sub(fmi3_vr(0))
+            .and_then(|k| MODEL_INFO.variables.get(k as usize))
             .and_then(|v| v.min.zip(v.max));
         let Some((min, max)) = range else {
             return self.real();
@@ -153,15 +155,18 @@ impl Input<'_> {
         })
     }
 
-    /// A value reference: mostly a variable of the fish or `time`.
+    /// A value reference (FMI 3.0's: the table's plus one): mostly a
+    /// variable of the fish or `time`.
     fn vr(&mut self) -> Option<u32> {
         let n = MODEL_INFO.variables.len() as u32;
         let b = self.u8()?;
         Some(match b {
-            0..=229 => u32::from(b) % n,
+            0..=229 => fmi3_vr(u32::from(b) % n),
             230..=239 => time_vr::<S>(),
-            240 => n + 1,
+            240 => time_vr::<S>() + 1,
             241 => u32::MAX,
+            // Below the table: FMI 3.0's value references start at 1.
+            242 => 0,
             _ => self.u32()?,
         })
     }
@@ -174,7 +179,7 @@ impl Input<'_> {
             .zip(MODEL_INFO.variables)
             .filter(|(_, v)| v.var_type == t)
             .filter(|(_, v)| matches!(v.causality, Causality::Input | Causality::Parameter))
-            .map(|(vr, _)| vr)
+            .map(|(vr, _)| fmi3_vr(vr))
             .collect();
         if b < 200 && !of.is_empty() {
             return Some(of[usize::from(b) % of.len()]);
@@ -366,7 +371,7 @@ impl Driver {
             let outputs: Vec<u32> = (0u32..)
                 .zip(MODEL_INFO.variables)
                 .filter(|(_, v)| v.causality == Causality::Output && v.var_type == VarType::Real)
-                .map(|(vr, _)| vr)
+                .map(|(vr, _)| fmi3_vr(vr))
                 .collect();
             let mut y = vec![f64::NAN; outputs.len()];
             let c = self.slots[k].as_ref()?.c;

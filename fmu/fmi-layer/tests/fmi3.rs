@@ -6,6 +6,7 @@ use std::ffi::{CStr, CString, c_void};
 use std::ptr;
 use std::sync::Mutex;
 
+use fmi_layer::fmi3::fmi3_vr;
 use fmi_layer::fmi3::instance::time_vr;
 use fmi_layer::fmi3::machine::{Call3, State3};
 use fmi_layer::guid::guid_of;
@@ -131,8 +132,9 @@ impl Drop for Fmu {
     }
 }
 
-const U: u32 = LagVar::U.vr();
-const Y: u32 = LagVar::Y.vr();
+// The FMI 3.0 value references: the table's plus one.
+const U: u32 = fmi3_vr(LagVar::U.vr());
+const Y: u32 = fmi3_vr(LagVar::Y.vr());
 
 #[test]
 fn the_version_is_3_0_and_every_function_is_exported() {
@@ -423,8 +425,8 @@ fn directional_derivatives_are_the_models_with_fmi3_counts() {
     // Model Exchange d der(y) = (du - dy) / T against the input u and the
     // state y (T = 0.5), and d(ky) = k dy; a seed count other than the
     // knowns' and a call before initialization are errors, logged.
-    let dy_vr = LagVar::Dy.vr();
-    let ky_vr = LagVar::Ky.vr();
+    let dy_vr = fmi3_vr(LagVar::Dy.vr());
+    let ky_vr = fmi3_vr(LagVar::Ky.vr());
     let f = Fmu::new(true);
     let mut out = [f64::NAN; 2];
     // SAFETY: a live instance and arrays of the given lengths.
@@ -447,7 +449,7 @@ fn directional_derivatives_are_the_models_with_fmi3_counts() {
     assert!(f.logged("fmi3GetDirectionalDerivative: Illegal call sequence"));
     let f = Fmu::new(true);
     f.init(0.0);
-    let k = f.get(LagVar::Gain.vr());
+    let k = f.get(fmi3_vr(LagVar::Gain.vr()));
     // SAFETY: as above.
     unsafe {
         assert_eq!(fmi3EnterContinuousTimeMode(f.c), OK);

@@ -11,6 +11,10 @@
 //! ones the FMI 2.0 archive has, and the results are the same bit for bit.
 //!
 //! Choices made here, beyond those of [`Instance`]:
+//! - **Value references** are the table's plus one
+//!   ([`VR_BASE`](super::VR_BASE): each variable's one-based position in
+//!   `ModelVariables`); the FMI 2.0 instance maps them back at the entry of
+//!   every call and names the importer's in its messages.
 //! - **Messages** name the FMI 3.0 function: the FMI 2.0 names in the
 //!   messages of the work done by an FMI 2.0 method are rewritten
 //!   ([`fmi3_names`]) before they reach the importer's logger.
@@ -19,7 +23,7 @@
 //! - **The independent variable** `time` is not a variable of the table
 //!   (FMI 2.0 needs none); FMI 3.0 requires one, so the FMI 3.0 XML
 //!   declares `time` with the value reference [`time_vr`] (one past the
-//!   table), fmi3GetFloat64 answers the instance's time for it (the start
+//!   table's, last in `ModelVariables`), fmi3GetFloat64 answers the instance's time for it (the start
 //!   time in Initialization Mode, the communication point in Step Mode,
 //!   the time of fmi3SetTime in Model Exchange), and no set accepts it.
 //! - **Types without variables** (Float32, the integer types but Int32,
@@ -62,9 +66,10 @@ pub const fn fmi3_type_name(t: VarType) -> &'static str {
 }
 
 /// The value reference of the independent variable `time` of model `S`'s
-/// FMI 3.0 description: one past the last variable of the table.
+/// FMI 3.0 description: the last of `ModelVariables`, one past the table's
+/// last variable ([`VR_BASE`](super::VR_BASE)).
 pub fn time_vr<S: Slave>() -> ValueReference {
-    S::info().variables.len() as ValueReference
+    super::fmi3_vr(S::info().variables.len() as ValueReference)
 }
 
 /// FMI 2.0 names whose FMI 3.0 function has another name.
@@ -546,7 +551,10 @@ impl<S: Slave> Instance3<S> {
             Some(&vr) if vr == time_vr::<S>() => format!(
                 "variable \"time\" (value reference {vr}) is of type Float64, not {type_name}"
             ),
-            Some(&vr) => match vars.get(vr as usize) {
+            Some(&vr) => match vr
+                .checked_sub(super::VR_BASE)
+                .and_then(|k| vars.get(k as usize))
+            {
                 Some(v) => format!(
                     "variable \"{}\" (value reference {vr}) is of type {}, not {type_name} \
                      (this FMU has no {type_name} variables)",

@@ -16,6 +16,8 @@
 //! `export_fmi3!` macro and the list of its functions, `model_description.rs`
 //! the XML.
 
+use crate::variables::ValueReference;
+
 pub mod exports;
 pub mod ffi;
 pub mod instance;
@@ -23,3 +25,20 @@ pub mod machine;
 pub mod model_description;
 
 pub use exports::FMI3_FUNCTIONS;
+
+/// The FMI 3.0 value reference of the table's first variable: every
+/// variable's value reference is its one-based position in
+/// `ModelVariables`, whose last element is the independent variable `time`
+/// ([`instance::time_vr`]). FMI 3.0 allows any value references; these are
+/// also read right by importers that take the ModelStructure's
+/// `dependencies` (value references in FMI 3.0) for FMI 2.0's one-based
+/// indices, as OMSimulator 3.0 does. In FMI 2.0 the value references are
+/// the table's own, from 0, so the FMI 3.0 archive's are the FMI 2.0
+/// archive's plus one ([`fmi3_vr`]).
+pub const VR_BASE: ValueReference = 1;
+
+/// The FMI 3.0 value reference of the table's variable `vr` (its FMI 2.0
+/// value reference, the index in the table).
+pub const fn fmi3_vr(vr: ValueReference) -> ValueReference {
+    vr + VR_BASE
+}

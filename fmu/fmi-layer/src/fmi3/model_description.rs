@@ -13,8 +13,12 @@
 //! - value references, not indices, identify variables in ModelStructure
 //!   (`<Output>`, `<ContinuousStateDerivative>`, `<InitialUnknown>`), and a
 //!   derivative's `derivative` attribute is its state's value reference;
+//!   every value reference is the variable's one-based position in
+//!   `ModelVariables` ([`VR_BASE`](super::VR_BASE): the table's plus one),
+//!   so that a reader that takes them for FMI 2.0's indices (OMSimulator
+//!   3.0) still reads the right variables;
 //! - FMI 3.0 requires exactly one independent variable: `time`, with the
-//!   value reference [`time_vr`] (one past the table). Outputs and
+//!   value reference [`time_vr`] (one past the table's), listed last. Outputs and
 //!   derivatives list it among their dependencies (the table's
 //!   dependencies are on inputs and states; time is added, an
 //!   over-approximation that is always safe);
@@ -23,6 +27,7 @@
 //!   inputs are held over a step (what the FMI 2.0 archive does when no
 //!   derivative is set, as fmpy does).
 
+use super::fmi3_vr;
 use super::instance::{fmi3_type_name, time_vr};
 use crate::guid::guid_of;
 use crate::model_description::{
@@ -37,6 +42,7 @@ fn list(vrs: &[ValueReference]) -> String {
     vrs.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
 }
 
+/// The variable `v` of the table, under its FMI 3.0 value reference `vr`.
 fn variable(w: &mut XmlWriter, vr: ValueReference, v: &Variable) {
     let mut attrs = variable_attrs(vr as usize, v);
     push_type_attrs(&mut attrs, v);
@@ -45,7 +51,7 @@ fn variable(w: &mut XmlWriter, vr: ValueReference, v: &Variable) {
         _ => None,
     };
     if let Some(state) = v.derivative {
-        attrs.push(attr("derivative", state.to_string()));
+        attrs.push(attr("derivative", fmi3_vr(state).to_string()));
     }
     let element = fmi3_type_name(v.var_type);
     match string_start {
@@ -59,7 +65,9 @@ fn variable(w: &mut XmlWriter, vr: ValueReference, v: &Variable) {
 }
 
 /// One kind of ModelStructure element (`Output`, ...): one for each
-/// variable that `belongs`, with the dependencies `deps` names.
+/// variable that `belongs` (given its table value reference), with the
+/// dependencies `deps` names (FMI 3.0 value references), written under
+/// FMI 3.0 value references.
 fn unknowns(
     w: &mut XmlWriter,
     info: &ModelInfo,
@@ -67,18 +75,18 @@ fn unknowns(
     belongs: impl Fn(ValueReference, &Variable) -> bool,
     deps: impl Fn(&Variable) -> Vec<ValueReference>,
 ) {
-    let count = info.variables.len();
+    let known = fmi3_vr(0)..=fmi3_vr(info.variables.len() as ValueReference);
     for (vr, v) in (0u32..).zip(info.variables) {
         if !belongs(vr, v) {
             continue;
         }
         let mut d: Vec<ValueReference> = deps(v);
-        d.retain(|&k| (k as usize) < count || k == count as ValueReference);
+        d.retain(|k| known.contains(k));
         d.sort_unstable();
         d.dedup();
         w.comment(v.name);
         let mut attrs = vec![
-            attr("valueReference", vr.to_string()),
+            attr("valueReference", fmi3_vr(vr).to_string()),
             attr("dependencies", list(&d)),
         ];
         if !d.is_empty() {
@@ -179,15 +187,17 @@ pub fn model_description_fmi3_xml_of<S: Slave>(model_identifier: &str) -> String
     if has_seconds {
         time_attrs.push(attr("unit", "s"));
     }
-    w.empty("Float64", &time_attrs);
     for (vr, v) in (0u32..).zip(info.variables) {
-        variable(&mut w, vr, v);
+        variable(&mut w, fmi3_vr(vr), v);
     }
+    w.empty("Float64", &time_attrs);
     w.close("ModelVariables");
 
     w.blank();
     w.open("ModelStructure", &[]);
-    let with_time = |mut d: Vec<ValueReference>| {
+    let in_fmi3 = |d: Vec<ValueReference>| d.into_iter().map(fmi3_vr).collect::<Vec<_>>();
+    let with_time = |d: Vec<ValueReference>| {
+        let mut d = in_fmi3(d);
         d.push(time);
         d
     };
@@ -210,7 +220,7 @@ pub fn model_description_fmi3_xml_of<S: Slave>(model_identifier: &str) -> String
         info,
         "InitialUnknown",
         |vr, _| is_initial_unknown_in(info, vr),
-        |v| v.initial_dependencies(info.variables),
+        |v| in_fmi3(v.initial_dependencies(info.variables)),
     );
     w.close("ModelStructure");
     w.blank();

@@ -9,8 +9,8 @@ impl<S: Slave> Instance<S> {
     /// section 2.1.9): a Real output (continuous, or discrete outside
     /// Continuous-time mode) or a state derivative
     /// (ModelStructure/Derivatives).
-    fn check_unknown(&self, vr: ValueReference) -> Outcome<()> {
-        let v = Self::lookup(vr, VarType::Real)?;
+    fn check_unknown(&self, vr: ValueReference) -> Outcome<ValueReference> {
+        let (k, v) = self.lookup(vr, VarType::Real)?;
         let output = v.causality == Causality::Output
             && match v.variability {
                 Variability::Continuous => true,
@@ -18,7 +18,7 @@ impl<S: Slave> Instance<S> {
                 _ => false,
             };
         if output || v.derivative.is_some() {
-            return Ok(());
+            return Ok(k);
         }
         Err(Fault::error(format!(
             "\"{}\" (value reference {vr}) cannot be an unknown: only Real outputs \
@@ -32,14 +32,14 @@ impl<S: Slave> Instance<S> {
     /// fmi2GetDirectionalDerivative in the current state (FMI 2.0.4,
     /// section 2.1.9): a Real input, and in Model Exchange also a
     /// continuous state.
-    fn check_known(&self, vr: ValueReference) -> Outcome<()> {
-        let v = Self::lookup(vr, VarType::Real)?;
+    fn check_known(&self, vr: ValueReference) -> Outcome<ValueReference> {
+        let (k, v) = self.lookup(vr, VarType::Real)?;
         if v.causality == Causality::Input {
-            return Ok(());
+            return Ok(k);
         }
         let model_exchange = self.interface == Interface::ModelExchange;
-        if model_exchange && crate::model_exchange::states(S::info()).any(|(_, x)| x == vr) {
-            return Ok(());
+        if model_exchange && crate::model_exchange::states(S::info()).any(|(_, x)| x == k) {
+            return Ok(k);
         }
         let allowed = if model_exchange {
             "Real inputs and continuous states"
@@ -88,12 +88,15 @@ impl<S: Slave> Instance<S> {
                      call it after fmi2ExitInitializationMode",
                 ));
             }
-            for &vr in unknown {
-                i.check_unknown(vr)?;
-            }
-            for &vr in known {
-                i.check_known(vr)?;
-            }
+            // The table's value references (the importer's in FMI 2.0).
+            let unknown: Vec<ValueReference> = unknown
+                .iter()
+                .map(|&vr| i.check_unknown(vr))
+                .collect::<Outcome<_>>()?;
+            let known: Vec<ValueReference> = known
+                .iter()
+                .map(|&vr| i.check_known(vr))
+                .collect::<Outcome<_>>()?;
             if let Some(k) = dv_known.iter().position(|x| !x.is_finite()) {
                 return Err(Fault::error(format!(
                     "dvKnown[{k}] = {:?} rejected: not a finite number",
@@ -117,9 +120,9 @@ impl<S: Slave> Instance<S> {
                     interface,
                     &i.values,
                     t,
-                    known,
+                    &known,
                     dv_known,
-                    unknown,
+                    &unknown,
                     &mut scratch,
                 )
                 .map_err(|e| match e {
@@ -162,7 +165,7 @@ impl<S: Slave> Instance<S> {
                 ));
             }
             for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
-                let v = Self::lookup(vr, VarType::Real)?;
+                let (_, v) = i.lookup(vr, VarType::Real)?;
                 if v.causality != Causality::Input {
                     return Err(Fault::error(format!(
                         "\"{}\" (value reference {vr}) is not an input",
@@ -184,7 +187,8 @@ impl<S: Slave> Instance<S> {
                 }
             }
             for (&vr, &x) in vrs.iter().zip(values) {
-                i.values.set_real_derivative(vr, x);
+                let k = i.table_vr(vr)?;
+                i.values.set_real_derivative(k, x);
             }
             if !vrs.is_empty() {
                 i.derivatives_set = true;

@@ -22,12 +22,10 @@ impl<S: Slave> Instance<S> {
         }
         let info = S::info();
         let logger = Logger::new(instance_name, info.log_categories, sink, logging_on);
-        Some(Instance::new_unchecked(
-            logger,
-            resource_path,
-            &guid_of::<S>(),
-            interface,
-        ))
+        let mut instance =
+            Instance::new_unchecked(logger, resource_path, &guid_of::<S>(), interface);
+        instance.vr_base = crate::fmi3::VR_BASE;
+        Some(instance)
     }
 
     /// Refuses a call of `function` (a function the FMI 2.0 state table

@@ -4,18 +4,30 @@
 use super::*;
 
 impl<S: Slave> Instance<S> {
-    pub(super) fn lookup(vr: ValueReference, var_type: VarType) -> Outcome<&'static Variable> {
-        let v = S::info()
-            .variables
-            .get(vr as usize)
-            .ok_or_else(|| Fault::error(format!("unknown value reference {vr}")))?;
+    /// The table's value reference of the importer's `vr` (the two differ
+    /// by the interface's base, 0 in FMI 2.0), or an error naming `vr`.
+    pub(super) fn table_vr(&self, vr: ValueReference) -> Outcome<ValueReference> {
+        vr.checked_sub(self.vr_base)
+            .filter(|&k| (k as usize) < S::info().variables.len())
+            .ok_or_else(|| Fault::error(format!("unknown value reference {vr}")))
+    }
+
+    /// The table's value reference and the variable of the importer's
+    /// `vr`, which must be of `var_type`.
+    pub(super) fn lookup(
+        &self,
+        vr: ValueReference,
+        var_type: VarType,
+    ) -> Outcome<(ValueReference, &'static Variable)> {
+        let k = self.table_vr(vr)?;
+        let v = &S::info().variables[k as usize];
         if v.var_type != var_type {
             return Err(Fault::error(format!(
                 "variable \"{}\" (value reference {vr}) is of type {:?}, not {var_type:?}",
                 v.name, v.var_type
             )));
         }
-        Ok(v)
+        Ok((k, v))
     }
 
     /// Whether `v` may be set in the current state (FMI 2.0 sections 4.2.4
@@ -69,10 +81,14 @@ impl<S: Slave> Instance<S> {
         )))
     }
 
-    fn settable(&self, vr: ValueReference, var_type: VarType) -> Outcome<&'static Variable> {
-        let v = Self::lookup(vr, var_type)?;
+    fn settable(
+        &self,
+        vr: ValueReference,
+        var_type: VarType,
+    ) -> Outcome<(ValueReference, &'static Variable)> {
+        let (k, v) = self.lookup(vr, var_type)?;
         self.check_settable(vr, v)?;
-        Ok(v)
+        Ok((k, v))
     }
 
     fn check_range(v: &Variable, vr: ValueReference, x: f64, shown: &str) -> Outcome<()> {
@@ -90,7 +106,14 @@ impl<S: Slave> Instance<S> {
         Ok(())
     }
 
-    fn check_real_value(vr: ValueReference, v: &Variable, x: f64) -> Outcome<()> {
+    /// Checks a Real value for the variable `v`, the table's `k` (the
+    /// importer's `vr`, which the messages name).
+    fn check_real_value(
+        vr: ValueReference,
+        k: ValueReference,
+        v: &Variable,
+        x: f64,
+    ) -> Outcome<()> {
         if !x.is_finite() {
             return Err(Fault::error(format!(
                 "\"{}\" (value reference {vr}) = {x:?} rejected: not a finite number; it keeps its value",
@@ -98,7 +121,7 @@ impl<S: Slave> Instance<S> {
             )));
         }
         Self::check_range(v, vr, x, &format!("{x:?}"))?;
-        S::check_real(vr, x).map_err(|e| {
+        S::check_real(k, x).map_err(|e| {
             Fault::error(format!(
                 "\"{}\" (value reference {vr}) = {x:?} rejected: {e}; it keeps its value",
                 v.name
@@ -121,10 +144,10 @@ impl<S: Slave> Instance<S> {
             return Ok(());
         }
         let calculated = vrs.iter().any(|&vr| {
-            S::info()
-                .variables
-                .get(vr as usize)
-                .is_some_and(|v| matches!(v.initial, Some(Initial::Calculated | Initial::Approx)))
+            self.table_vr(vr).is_ok_and(|k| {
+                let v = &S::info().variables[k as usize];
+                matches!(v.initial, Some(Initial::Calculated | Initial::Approx))
+            })
         });
         if !calculated {
             return Ok(());
@@ -171,11 +194,11 @@ impl<S: Slave> Instance<S> {
             // Every reference is checked before any value is written, so a
             // refused call leaves `out` as it was.
             for &vr in vrs {
-                Self::lookup(vr, var_type)?;
+                i.lookup(vr, var_type)?;
             }
             for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-                let v = Self::lookup(vr, var_type)?;
-                *o = read(i.source(v), vr);
+                let (k, v) = i.lookup(vr, var_type)?;
+                *o = read(i.source(v), k);
             }
             Ok(())
         }))
@@ -226,8 +249,8 @@ impl<S: Slave> Instance<S> {
             i.prepare_read(vrs)?;
             let mut strings = Vec::with_capacity(vrs.len());
             for &vr in vrs {
-                let v = Self::lookup(vr, VarType::String)?;
-                strings.push(c_string(i.source(v).string(vr)));
+                let (k, v) = i.lookup(vr, VarType::String)?;
+                strings.push(c_string(i.source(v).string(k)));
             }
             i.strings = strings;
             Ok(())
@@ -235,24 +258,26 @@ impl<S: Slave> Instance<S> {
         Ok(&self.strings)
     }
 
-    /// Validates every value with `check`, then applies them all.
+    /// Validates every value with `check` (given the importer's value
+    /// reference, the table's and the variable), then applies them all.
     fn set<T: Copy>(
         &mut self,
         call: Call,
         vrs: &[ValueReference],
         values: &[T],
         var_type: VarType,
-        check: impl Fn(ValueReference, &Variable, T) -> Outcome<()>,
+        check: impl Fn(ValueReference, ValueReference, &Variable, T) -> Outcome<()>,
         write: impl Fn(&mut Values, ValueReference, T),
     ) -> Status {
         Self::status(self.run(call, |i| {
             same_len(call.name(), vrs.len(), values.len())?;
             for (&vr, &x) in vrs.iter().zip(values) {
-                let v = i.settable(vr, var_type)?;
-                check(vr, v, x)?;
+                let (k, v) = i.settable(vr, var_type)?;
+                check(vr, k, v, x)?;
             }
             for (&vr, &x) in vrs.iter().zip(values) {
-                write(&mut i.values, vr, x);
+                let (k, _) = i.lookup(vr, var_type)?;
+                write(&mut i.values, k, x);
             }
             if !vrs.is_empty() {
                 i.changed();
@@ -281,7 +306,7 @@ impl<S: Slave> Instance<S> {
             vrs,
             values,
             VarType::Integer,
-            |vr, v, x| Self::check_range(v, vr, f64::from(x), &x.to_string()),
+            |vr, _, v, x| Self::check_range(v, vr, f64::from(x), &x.to_string()),
             Values::set_integer,
         )
     }
@@ -304,7 +329,7 @@ impl<S: Slave> Instance<S> {
             vrs,
             values,
             VarType::Boolean,
-            |_, _, _| Ok(()),
+            |_, _, _, _| Ok(()),
             |v, vr, x| v.set_boolean(vr, from(x)),
         )
     }
@@ -316,7 +341,7 @@ impl<S: Slave> Instance<S> {
             vrs,
             values,
             VarType::String,
-            |_, _, _| Ok(()),
+            |_, _, _, _| Ok(()),
             Values::set_string,
         )
     }

@@ -172,6 +172,12 @@ pub struct Instance<S: Slave> {
     scratch: Vec<f64>,
     /// The number of continuous states of the table (nx).
     nx: usize,
+    /// The importer's value reference of the table's variable k is
+    /// `k + vr_base`: 0 in FMI 2.0, [`crate::fmi3::VR_BASE`] in FMI 3.0.
+    /// Every value reference the importer passes is mapped back to the
+    /// table's at the entry of the call ([`Instance::table_vr`]), and every
+    /// message names the importer's.
+    vr_base: ValueReference,
 }
 
 impl<S: Slave> std::fmt::Debug for Instance<S> {
@@ -329,6 +335,7 @@ impl<S: Slave> Instance<S> {
             derived_valid: false,
             scratch: Vec::new(),
             nx: number_of_states(S::info()),
+            vr_base: 0,
         }
     }
 
