@@ -171,6 +171,23 @@ fn a_co_simulation_step_is_the_fmi2_step_and_reports_its_outputs() {
 }
 
 #[test]
+fn value_references_are_the_tables_plus_one_and_messages_name_them() {
+    let f = Fmu::new(false);
+    let bad = f64::NAN;
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi3SetFloat64(f.c, &U, 1, &bad, 1) }, ERROR);
+    assert!(f.logged(&format!("(value reference {U}) = NaN rejected")));
+    assert_eq!(U, LagVar::U.vr() + 1);
+    let g = Fmu::new(false);
+    let zero = 0;
+    let u = 1.0;
+    // Below the table: FMI 3.0's first value reference is 1.
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi3SetFloat64(g.c, &zero, 1, &u, 1) }, ERROR);
+    assert!(g.logged("unknown value reference 0"));
+}
+
+#[test]
 fn wrong_state_calls_are_errors_named_by_their_fmi3_function() {
     let f = Fmu::new(false);
     let (s, _, _) = f.step(0.0, 0.1);
