@@ -37,7 +37,7 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use fish::model::tail::Link;
+use fish::model::physics::tail::Link;
 use fish::model::{Fish, Inputs, Params};
 
 /// Simulated time swum before measuring [s]: two tail beats at 1 Hz.

@@ -1,4 +1,4 @@
-//! Convergence study of the fixed-step RK4 integrator (`fish::model::integrator`).
+//! Convergence study of the fixed-step RK4 integrator (`fish::model::integration::integrator`).
 //!
 //! Prints, for test problems with known solutions, the error at the final
 //! time for a sequence of halved grid steps dt and the observed order
@@ -7,7 +7,7 @@
 //!
 //! Run: `cargo run --release --example convergence`
 
-use fish::model::integrator::{OdeSystem, Rk4};
+use fish::model::integration::integrator::{OdeSystem, Rk4};
 use std::convert::Infallible;
 
 /// y' = -y, y(0) = 1: y(t) = exp(-t).

@@ -20,7 +20,7 @@
 #[path = "common/mod.rs"]
 mod common;
 
-use fish::model::tail::{JointDrive, Link};
+use fish::model::physics::tail::{JointDrive, Link};
 use fish::model::{Fish, Inputs, Params};
 use std::f64::consts::PI;
 

@@ -22,7 +22,7 @@
 #[path = "common/mod.rs"]
 mod common;
 
-use fish::model::tail::Link;
+use fish::model::physics::tail::Link;
 use fish::model::{Fish, Inputs, Params};
 use nalgebra::{DMatrix, DVector};
 

@@ -3,9 +3,9 @@
 //! the bindings of the table, [`crate::table`]), the step's errors as FMI
 //! statuses, and the model's FMU state as bytes.
 
-use crate::model::clock::Clock;
-use crate::model::command::CommandHold;
-use crate::model::tail::Link;
+use crate::model::fish::clock::Clock;
+use crate::model::fish::command::CommandHold;
+use crate::model::physics::tail::Link;
 use crate::model::{Fish, Inputs, ModelError, Params};
 use crate::table::{TailTable, links2};
 use fmi_layer::machine::Interface;

@@ -13,7 +13,7 @@
 //! ([`links2`], re-exported here). The module `links<n>` holds the table
 //! for n links; the packager builds its archive with `--links n`.
 
-use crate::model::tail::Link;
+use crate::model::physics::tail::Link;
 use crate::model::{Inputs, Outputs, Params, Real};
 use fmi_layer::slave::Values;
 use fmi_layer::variables::{BaseUnit, DisplayUnit, LogCategory, ModelInfo, Unit};

@@ -183,7 +183,7 @@ fn strings() -> (CString, CString) {
 }
 
 /// Length of the fish's state vector y = [eta(6), nu(6), theta(n),
-/// dtheta(n), phase] for the paper's n = 2 links (src/model/fish.rs).
+/// dtheta(n), phase] for the paper's n = 2 links (src/model/fish/mod.rs).
 const STATE_LEN: usize = 12 + 2 * 2 + 1;
 
 /// `fmi2DoStep` of `h` seconds after 10 warm-up steps, 100 steps counted.
@@ -296,7 +296,7 @@ fn an_instance_frees_all_it_allocates() {
         made.allocs, made.allocated
     );
     // The instance holds at least the state vector and the RK4's six copies
-    // of it (src/model/integrator.rs), 7 x 17 doubles.
+    // of it (src/model/integration/integrator.rs), 7 x 17 doubles.
     assert!(live >= 7 * STATE_LEN * 8, "{live} bytes");
     // SAFETY: a live instance, freed once.
     let ((), freed) = counting(|| unsafe { fmi2FreeInstance(c) });

@@ -39,7 +39,7 @@
 
 mod common;
 
-use fish::model::tail::Link;
+use fish::model::physics::tail::Link;
 use fish::model::{Fish, Inputs, Outputs, Params};
 
 /// Every scalar an unknown can be: dy/dt, then the outputs, in groups of

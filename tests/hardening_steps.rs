@@ -11,7 +11,7 @@
     any(target_arch = "x86_64", target_arch = "aarch64")
 ))]
 
-use fish::model::step_policy::MAX_INTERNAL_STEPS;
+use fish::model::fish::step_policy::MAX_INTERNAL_STEPS;
 use fish::slave::FishSlave;
 use fish::table::Var;
 use fmi_layer::fmi_sys::fmi2::*;
@@ -84,7 +84,7 @@ fn a_ten_second_step_equals_the_same_interval_in_short_steps() {
     // Short steps ending on the 1 ms grid (10 ms, 1 ms), whether the
     // master computes k h or accumulates t += h: the integrator takes the
     // same internal steps (it snaps times within 1e-9 dt of a grid point to
-    // it), so the result is bitwise the same (src/model/integrator.rs,
+    // it), so the result is bitwise the same (src/model/integration/integrator.rs,
     // "Grid alignment").
     for (h, acc) in [(0.01, false), (0.01, true), (0.001, true), (0.25, true)] {
         assert_eq!(
@@ -158,7 +158,7 @@ fn a_step_too_long_to_compute_is_discarded_at_once_and_changes_nothing() {
 fn an_adaptive_step_too_long_for_its_budget_is_discarded_at_once_and_changes_nothing() {
     // With the adaptive integrator the limit is 9 999 spans of
     // min(max_step, 15 ms), 30 s at the defaults (max_step 3 ms;
-    // fish::model::step_policy::adaptive_step_limit): beyond it fmi2DoStep
+    // fish::model::fish::step_policy::adaptive_step_limit): beyond it fmi2DoStep
     // is a discard before any work, naming the remedy. Before the limit, a
     // 1e5 s step ran 134 s
     // (docs/HARDENING.md, bug 4). A step within it goes on.

@@ -160,7 +160,7 @@ fn adaptive_needs_fewer_evaluations_than_rk4_at_rk4s_thrust_error() {
     // the rms (1.3e-6 with the Kp 40 V/rad servo), and DOPRI5 matches it at
     // rtol 1e-4 (1.0e-4), not 1e-6 as before. Its step is capped by
     // max_step = 3 ms, the stability limit of the friction band's
-    // eigenvalue (-1070 1/s; src/model/params.rs), so it needs at least
+    // eigenvalue (-1070 1/s; src/model/physics/params.rs), so it needs at least
     // 6 / 3 ms = 2 000 evaluations per second, 0.5 of RK4's: the third of
     // RK4's that the Kp 40 V/rad servo allowed (max_step 15 ms) is out of
     // reach. Measured at rtol 1e-4: 1 634 accepted and 35 rejected steps

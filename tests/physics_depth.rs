@@ -33,10 +33,12 @@
 mod common;
 
 use common::{PITCH, ROLL, YAW, Z, fish, phase_index};
-use fish::model::drag::{HeadDrag, cross_flow_per_length, head_drag};
-use fish::model::head::spheroid_added_mass;
-use fish::model::kinematics::rzyx;
-use fish::model::lighthill::{LinkAddedMass, trailing_edge_force, virtual_mass_per_length};
+use fish::model::physics::drag::{HeadDrag, cross_flow_per_length, head_drag};
+use fish::model::physics::head::spheroid_added_mass;
+use fish::model::physics::kinematics::rzyx;
+use fish::model::physics::lighthill::{
+    LinkAddedMass, trailing_edge_force, virtual_mass_per_length,
+};
 use fish::model::{Fish, Inputs, Outputs, Params};
 use nalgebra::Vector3;
 use std::f64::consts::PI;

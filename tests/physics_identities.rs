@@ -11,9 +11,9 @@
 mod common;
 
 use common::{PITCH, ROLL, YAW, phase_index};
-use fish::model::head::{ellipsoid_inertia, rigid_body_mass, spheroid_added_mass};
-use fish::model::kinematics::rzyx;
-use fish::model::tail::Link;
+use fish::model::physics::head::{ellipsoid_inertia, rigid_body_mass, spheroid_added_mass};
+use fish::model::physics::kinematics::rzyx;
+use fish::model::physics::tail::Link;
 use fish::model::{Fish, Inputs, Params};
 use nalgebra::{DMatrix, Matrix3, Vector3};
 

@@ -8,7 +8,7 @@
 //! 2 pi sqrt(M_pp / k) / sqrt(1 - zeta^2), zeta = c / (2 sqrt(k M_pp)), and
 //! successive maxima shrink by exp(-2 pi zeta / sqrt(1 - zeta^2)).
 
-use fish::model::tail::{JointDrive, Link};
+use fish::model::physics::tail::{JointDrive, Link};
 use fish::model::{Fish, Inputs, Params};
 use std::f64::consts::PI;
 

@@ -14,7 +14,7 @@
 mod common;
 
 use common::{PITCH, ROLL, X, Y, YAW, Z, fish, max_abs, model_time, phase_index, sample};
-use fish::model::tail::Link;
+use fish::model::physics::tail::Link;
 use fish::model::{Fish, Inputs, Params};
 use fish::table::Setup;
 use std::f64::consts::PI;

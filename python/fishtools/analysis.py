@@ -248,7 +248,7 @@ def heave_model(params: dict, ballast: float = 0.0) -> Heave:
 
     Heave drag is the head's strip-theory cross-flow drag, which for pure
     heave integrates to ``Z = -(1/2) rho Cd_c (pi a b) |w| w`` (pi a b is
-    the spheroid's planform area; src/model/drag.rs), plus the linear term
+    the spheroid's planform area; src/model/physics/drag.rs), plus the linear term
     ``-linear_damping w``. The tail's cross-flow drag acts only along the
     links' horizontal normals and its added mass likewise, so neither
     enters heave. The mass in heave is the whole body (head and links),

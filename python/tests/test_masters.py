@@ -22,7 +22,7 @@ SSP_STOP = 30.0
 
 #: fish.fmu's integrator counts a time within GRID_SNAP * internal_step
 #: (plus 4 ulps of t) of a grid point as the grid point
-#: (src/model/integrator.rs); further off, it takes a partial step.
+#: (src/model/integration/integrator.rs); further off, it takes a partial step.
 GRID_SNAP = 1e-9
 
 
@@ -81,7 +81,7 @@ def test_ecos_adds_up_its_time_and_the_fish_clock_keeps_it_on_the_grid(
     # Ecos keeps time as t += h and passes h = 0.01 every step (0.01 summed
     # 3000 times is 30.00000000000189); fmpy passes differences of k * dt,
     # which telescope back onto the grid. fish.fmu integrates from its own
-    # clock, the compensated sum of the h it is given (src/model/clock.rs),
+    # clock, the compensated sum of the h it is given (src/model/fish/clock.rs),
     # which is the correctly rounded k * fl(0.01) for Ecos's constant h as
     # for fmpy's: both runs take the same internal steps, so Ecos is fmpy
     # bit for bit over the whole 30 s.

@@ -1,46 +1,46 @@
-//! The dynamic model of the robotic fish (seed paper, corrected per docs/MODEL.md).
+//! The dynamic model of the robotic fish (the seed paper, corrected per
+//! docs/MODEL.md).
 //!
-//! Pure, safe Rust: no FMI types, no `unsafe`. Modules are named after the physics.
+//! Pure, safe Rust: no FMI types, no `unsafe`. The folders are the model's
+//! jobs, and each uses only what lies below it in this list:
+//!
+//! - [`fish`]: the [`Fish`] as its users drive it (the FMU's adapter,
+//!   the tests, the tools): its state and clock, the advance in time with
+//!   the integrator its parameters choose, the servos' held command, and the
+//!   types of what goes in and out ([`Inputs`], [`Outputs`], [`ModelError`]).
+//! - [`equations`]: the equations of motion M(theta) u_dot = rhs, assembled
+//!   by Kane's method from the physics, solved, and handed to the
+//!   integrators as the right-hand side dy/dt; their exact directional
+//!   derivatives.
+//! - [`integration`]: the ODE solvers (RK4, DOPRI5, ROS34PW2, DOP853 and
+//!   the step control the adaptive ones share); they see a right-hand side
+//!   through [`integration::integrator::OdeSystem`] and know nothing of fish.
+//! - [`physics`]: one file per body or force, in the textbook's symbols,
+//!   with the formula and its source in the doc comment (Fossen's head and
+//!   kinematics, the tail's links, Lighthill's reactive force, drag,
+//!   hydrostatics, the servos, the body wave), and the fish's physical
+//!   parameters ([`Params`]).
+//! - [`numerics`]: the scalar the evaluation runs on ([`Real`]: `f64`, or
+//!   dual numbers for exact derivatives) and the small dense linear algebra.
+//!
+//! Why these folders: a reader who wants a force or a body opens
+//! `physics/` and reads formulas with no bookkeeping; one who wants to know
+//! how the forces become accelerations opens `equations/`; one who wants
+//! another integrator opens `integration/`, whose solvers can be tested on
+//! any ODE; and `fish/` is the one place that ties them together in time.
 
-pub mod adaptive;
-mod assembly;
-mod body;
-pub mod clock;
-pub mod command;
-pub mod dop853;
-pub mod drag;
-mod dynamics;
-pub mod error;
+pub mod equations;
 pub mod fish;
-pub mod head;
-pub mod hydrostatics;
-mod implicit;
-pub mod inputs;
-pub mod integrator;
-pub mod jacobian;
-pub mod kinematics;
-mod layout;
-pub mod lighthill;
-mod linalg;
-mod memo;
-pub mod outputs;
-pub mod params;
-pub mod real;
-mod record;
-pub mod rosenbrock;
-pub mod servo;
-pub mod step_control;
-pub mod step_policy;
-pub mod tail;
+pub mod integration;
+pub mod numerics;
+pub mod physics;
 #[cfg(test)]
 pub(crate) mod test_support;
-mod validation;
-pub mod wave;
-mod workspace;
-pub use error::ModelError;
+
+pub use equations::jacobian::Tangent;
 pub use fish::Fish;
-pub use inputs::Inputs;
-pub use jacobian::Tangent;
-pub use outputs::{JointOutput, Outputs};
-pub use params::Params;
-pub use real::Real;
+pub use fish::error::ModelError;
+pub use fish::inputs::Inputs;
+pub use fish::outputs::{JointOutput, Outputs};
+pub use numerics::real::Real;
+pub use physics::params::Params;

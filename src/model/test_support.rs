@@ -48,7 +48,9 @@ pub(crate) fn ode<F: FnMut(f64, &[f64], &mut [f64])>(f: F) -> Ode<F> {
     Ode(f)
 }
 
-impl<F: FnMut(f64, &[f64], &mut [f64])> super::integrator::OdeSystem for Ode<F> {
+impl<F: FnMut(f64, &[f64], &mut [f64])> crate::model::integration::integrator::OdeSystem
+    for Ode<F>
+{
     type Error = std::convert::Infallible;
     fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
         (self.0)(t, y, dy);
@@ -63,7 +65,7 @@ pub(crate) struct Decay {
     pub(crate) evals: usize,
 }
 
-impl super::integrator::OdeSystem for Decay {
+impl crate::model::integration::integrator::OdeSystem for Decay {
     type Error = std::convert::Infallible;
     fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
         self.evals += 1;
@@ -77,7 +79,7 @@ pub(crate) struct Oscillator {
     pub(crate) w: f64,
 }
 
-impl super::integrator::OdeSystem for Oscillator {
+impl crate::model::integration::integrator::OdeSystem for Oscillator {
     type Error = std::convert::Infallible;
     fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
         dy[0] = y[1];
@@ -92,7 +94,7 @@ pub(crate) struct Failing {
     pub(crate) fail_at: usize,
 }
 
-impl super::integrator::OdeSystem for Failing {
+impl crate::model::integration::integrator::OdeSystem for Failing {
     type Error = &'static str;
     fn derivative(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), &'static str> {
         self.evals += 1;

@@ -36,10 +36,10 @@
 //! accepted step size is capped at [`STEP_BUDGET`] internal steps and an
 //! input gets [`INPUT_BUDGET`] internal steps in all; huge step sizes are
 //! only passed when the FMU must refuse them (beyond
-//! [`fish::model::step_policy::MAX_INTERNAL_STEPS`] internal steps). With the adaptive
+//! [`fish::model::fish::step_policy::MAX_INTERNAL_STEPS`] internal steps). With the adaptive
 //! integrator the unit is `max_step`, which it takes a few attempts to
 //! cover at most tolerances (the FMU bounds the attempts per call, see
-//! `fish::model::step_policy::adaptive_step_budget`).
+//! `fish::model::fish::step_policy::adaptive_step_budget`).
 
 #![allow(dead_code)]
 
@@ -432,7 +432,7 @@ impl Driver {
         let h = inp.real()?;
         let steps = h / dt;
         if !(h.is_finite() && h > 0.0)
-            || steps > 2.0 * fish::model::step_policy::MAX_INTERNAL_STEPS as f64
+            || steps > 2.0 * fish::model::fish::step_policy::MAX_INTERNAL_STEPS as f64
         {
             // Refused by the layer or by the fish without any work.
             return Some(h);

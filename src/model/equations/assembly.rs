@@ -1,0 +1,373 @@
+//! Kane's assembly of M(theta) u_dot = rhs at one (t, y), in named steps
+//! (the equations are in the doc of [`fish`](crate::model::fish)):
+//!
+//! 1. [`joint_angles`]: the references, and the joints' actual angles and
+//!    rates (on the references with ideal servos);
+//! 2. [`link_kinematics`]: each joint's position, velocity and bias
+//!    acceleration relative to the head, from the head to the TE;
+//! 3. [`head_terms`]: Fossen's rigid body with added mass, drag and
+//!    restoring forces;
+//! 4. [`tip_to_base`]: the composite inertia and wrench of links i..n about
+//!    the head origin, with each joint's column of the head rows and its
+//!    generalized force;
+//! 5. [`mass_matrix_and_rhs`]: M and rhs from the head block and the
+//!    composite sums, plus the servos' torques and rotor inertia.
+
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+
+use super::body::Body;
+use super::dynamics::{Dynamics, joint_references};
+use super::layout::{Layout, NH};
+use super::workspace::{LinkKinematics, Recorded, Workspace};
+use crate::model::fish::error::ModelError;
+use crate::model::fish::inputs::Inputs;
+use crate::model::numerics::real::{Real, lit};
+use crate::model::physics::drag;
+use crate::model::physics::head;
+use crate::model::physics::hydrostatics::gvect_of;
+use crate::model::physics::kinematics;
+use crate::model::physics::lighthill::trailing_edge_force;
+use crate::model::physics::servo::{ServoState, servo_at};
+use crate::model::physics::tail::JointDrive;
+
+impl Dynamics<'_> {
+    /// Builds M and rhs at (t, y) ([`assemble`]) with the inputs at t.
+    /// Returns the inputs used.
+    pub(in crate::model) fn assemble(&mut self, t: f64, y: &[f64]) -> Result<Inputs, ModelError> {
+        let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
+        assemble(self.body, &inputs, self.command, y, self.ws);
+        Ok(inputs)
+    }
+}
+
+/// Builds M and rhs at state `y` for `inputs` (and the held servo
+/// `command`, if any), in any scalar `S`; leaves theta, dtheta (actual),
+/// references and servo states in the workspace.
+pub(in crate::model) fn assemble<S: Real>(
+    body: &Body,
+    inputs: &Inputs<S>,
+    command: Option<&[f64]>,
+    y: &[S],
+    ws: &mut Workspace<S>,
+) {
+    let p = &body.params;
+    // The workspace is overwritten from here on: until this evaluation
+    // succeeds, no memo may answer for it.
+    ws.memo.invalidate();
+
+    let eta = Vector6::from_column_slice(&y[Layout::ETA..Layout::ETA + 6]);
+    let nu = if p.clamped {
+        Vector6::zeros()
+    } else {
+        Vector6::from_column_slice(&y[Layout::NU..Layout::NU + 6])
+    };
+    let flow = if p.clamped {
+        Vector3::new(lit(p.flow_speed), S::zero(), S::zero())
+    } else {
+        Vector3::zeros()
+    };
+    let mut nu_r = nu;
+    nu_r[0] += flow[0];
+
+    joint_angles(body, inputs, y, ws);
+    link_kinematics(body, ws);
+    let head = head_terms(body, inputs, &eta, &nu, &nu_r, ws);
+    let mut recorded = Recorded {
+        drag: -head.tau_d[0],
+        drag_power: -head.tau_d.dot(&nu_r),
+        ..Recorded::default()
+    };
+    let composite = tip_to_base(body, &nu, &flow, ws, &mut recorded);
+    mass_matrix_and_rhs(body, inputs, &head, &composite, command, ws);
+
+    recorded.last_link_direction = ws.links[body.tail.len() - 1].e;
+    ws.recorded = recorded;
+}
+
+/// The joint references at the phase in y; the joints' actual angles and
+/// rates, which with ideal servos are the references.
+fn joint_angles<S: Real>(body: &Body, inputs: &Inputs<S>, y: &[S], ws: &mut Workspace<S>) {
+    let n = body.tail.len();
+    let layout = Layout { n };
+    let phase = y[layout.phase()];
+    let omega_wave = lit::<S>(2.0 * std::f64::consts::PI) * inputs.tbf;
+    joint_references(body, inputs, phase, omega_wave, ws);
+    for i in 0..n {
+        if body.params.ideal_servo && body.tail.links[i].is_servo() {
+            ws.theta[i] = ws.theta_ref[i];
+            // ws.dtheta already holds the reference rates.
+        } else {
+            ws.theta[i] = y[Layout::THETA + i];
+            ws.dtheta[i] = y[layout.dtheta() + i];
+        }
+    }
+}
+
+/// Link kinematics, from the head to the TE: with beta_i = sum_{j<=i}
+/// theta_j, the link direction e_i = -(cos beta_i, sin beta_i, 0) and
+/// normal n_i = (sin beta_i, -cos beta_i, 0); p_{i+1} = p_i + L_i e_i, its
+/// velocity relative to the head p_dot_{i+1} = p_dot_i + L_i Omega_i n_i and
+/// bias acceleration p_ddot_{i+1} = p_ddot_i - L_i Omega_i^2 e_i, from the
+/// tail root p_1 = (-a, 0, 0).
+fn link_kinematics<S: Real>(body: &Body, ws: &mut Workspace<S>) {
+    let mut beta = S::zero();
+    let mut omega_rel = S::zero();
+    let mut joint = Vector3::new(lit(-body.head.a), S::zero(), S::zero());
+    let mut joint_dot = Vector3::zeros();
+    let mut joint_ddot = Vector3::zeros();
+    for i in 0..body.tail.len() {
+        beta += ws.theta[i];
+        omega_rel += ws.dtheta[i];
+        let (s, c) = beta.sin_cos();
+        let e = Vector3::new(-c, -s, S::zero());
+        let nrm = Vector3::new(s, -c, S::zero());
+        ws.links[i] = LinkKinematics {
+            p: joint,
+            p_dot: joint_dot,
+            p_ddot_bias: joint_ddot,
+            e,
+            n: nrm,
+            omega_rel,
+        };
+        let l = lit::<S>(body.tail.links[i].length);
+        // p_{i+1} = p_i + L e_i; relative velocity and bias acceleration.
+        joint += e * l;
+        joint_dot += nrm * (omega_rel * l);
+        joint_ddot -= e * (omega_rel * omega_rel * l);
+    }
+}
+
+/// The head's block of M and of rhs, and its drag.
+struct HeadTerms<S> {
+    /// M_RB + M_A (Fossen eq. 6.3).
+    mass: Matrix6<S>,
+    /// -C_RB(nu) nu - C_A(nu_r) nu_r + tau_D(nu_r) - g(eta).
+    rhs: Vector6<S>,
+    /// tau_D(nu_r), the head's damping and drag.
+    tau_d: Vector6<S>,
+}
+
+/// Fossen's rigid body with added mass, drag and restoring forces
+/// (Fossen 2021, eq. 6.3); leaves the Euler angles' sines and cosines in
+/// the workspace.
+fn head_terms<S: Real>(
+    body: &Body,
+    inputs: &Inputs<S>,
+    eta: &Vector6<S>,
+    nu: &Vector6<S>,
+    nu_r: &Vector6<S>,
+    ws: &mut Workspace<S>,
+) -> HeadTerms<S> {
+    let p = &body.params;
+    let m_head = lit::<S>(body.head.mass) + inputs.ballast;
+    let m_rb = head::rigid_body_mass(m_head, &body.head.r_g.map(lit), &body.head.inertia.map(lit));
+    let m_a = body.head.added_mass.map(lit::<S>);
+    let c_rb = head::coriolis_force(&m_rb, nu);
+    let c_a = head::coriolis_force_symmetrised(&body.head.added_mass_symmetrised, nu_r);
+    let tau_d = drag::head_drag(&body.head.drag, nu_r);
+    let weight = m_head * lit::<S>(p.gravity);
+    let buoyancy = lit::<S>(p.water_density * p.gravity * body.head.volume);
+    ws.euler = kinematics::EulerTrig::new(eta[3], eta[4], eta[5]);
+    let g = gvect_of(weight, buoyancy, &ws.euler, &body.head.r_g, &body.head.r_b);
+    HeadTerms {
+        mass: m_rb + m_a,
+        rhs: -c_rb - c_a + tau_d - g,
+        tau_d,
+    }
+}
+
+/// The composite sums at the tail root, about the head origin O.
+struct Composite<S> {
+    /// Lambda^c_1 = sum_k X_k^T (Lambda_k + Lambda^A_k) X_k.
+    inertia: Matrix6<S>,
+    /// W^c_1 = sum_k X_k^T (W_k - B_k).
+    wrench: Vector6<S>,
+}
+
+/// Composite inertia and wrench of links i..n about the head origin O (tip
+/// to base): Lambda^c_i = sum_{k>=i} X_k^T Lambda_k X_k and W^c_i =
+/// sum_{k>=i} X_k^T (W_k - B_k), with X_k the motion transform from O to
+/// p_k (see [`LinkKinematics`] and the model's doc). On the way, column i of
+/// the head rows of M goes to `ws.joint_force[i]` and joint i's row of rhs
+/// to `ws.rhs`; the drag, the shed power and the trailing edge are recorded.
+fn tip_to_base<S: Real>(
+    body: &Body,
+    nu: &Vector6<S>,
+    flow: &Vector3<S>,
+    ws: &mut Workspace<S>,
+    recorded: &mut Recorded<S>,
+) -> Composite<S> {
+    let n = body.tail.len();
+    let z = Vector3::z();
+    let v0 = nu.fixed_rows::<3>(0).into_owned();
+    let w0 = nu.fixed_rows::<3>(3).into_owned();
+    let mut lambda_c = Matrix6::<S>::zeros();
+    let mut wrench_c = Vector6::<S>::zeros();
+    for i in (0..n).rev() {
+        let k = ws.links[i];
+        let link = body.tail.links[i];
+        let am = body.tail.added_mass[i];
+        let omega_i = w0 + z * k.omega_rel;
+        // Spatial velocity of the joint and bias accelerations.
+        let v_p = v0 + w0.cross(&k.p) + k.p_dot;
+        let v_rel = v_p + flow;
+        let a_bias = w0.cross(&v_p) + w0.cross(&k.p_dot) + k.p_ddot_bias;
+        let alpha_bias = w0.cross(&(z * k.omega_rel));
+
+        // Rigid link: uniform rod, centre c = (L/2) e from the joint.
+        let rod = body.tail.rods[i];
+        let mass = lit::<S>(link.mass);
+        let cvec = k.e * lit::<S>(rod.half_length);
+        let i_rod = (Matrix3::identity() - k.e * k.e.transpose()) * lit::<S>(rod.inertia);
+        let sc = kinematics::smtrx(&cvec);
+        let i_p = i_rod - sc * sc * mass;
+        let f_rigid =
+            (a_bias + alpha_bias.cross(&cvec) + omega_i.cross(&omega_i.cross(&cvec))) * mass;
+        let t_rigid =
+            i_p * alpha_bias + cvec.cross(&a_bias) * mass + omega_i.cross(&(i_p * omega_i));
+
+        // Water carried by the link (Kirchhoff per link, relative velocity).
+        let nn = k.n;
+        let w_n = nn.dot(&v_rel);
+        let omega_z = omega_i.z;
+        let (f_added, t_added) = am.momentum_rate(&nn, &omega_i, &w0, &v_rel, &a_bias, &alpha_bias);
+
+        // Cross-flow drag along the link (normal velocity w0 + s Omega_z).
+        let mut f_drag = S::zero();
+        let mut m_drag = S::zero();
+        for strip in &body.tail.strips[i] {
+            let w_s = w_n + omega_z * lit::<S>(strip.s);
+            let f = drag::cross_flow(strip.coefficient, w_s) * lit::<S>(strip.ds);
+            f_drag += f;
+            m_drag += f * lit::<S>(strip.s);
+            recorded.drag_power -= f * w_s;
+        }
+        let mut wrench_f = nn * f_drag;
+        let mut wrench_m = z * m_drag;
+        recorded.drag -= wrench_f.x;
+
+        // Trailing edge: Lighthill's shed-momentum term on the last link.
+        if i + 1 == n {
+            let r_te = k.e * lit::<S>(link.length);
+            let v_te = v_rel + omega_i.cross(&r_te);
+            let tau = -k.e;
+            let f_te = trailing_edge_force(body.tail.te_virtual_mass, &v_te, &tau, &nn);
+            wrench_f += f_te;
+            wrench_m += r_te.cross(&f_te);
+            recorded.shed_power -= f_te.dot(&v_te);
+            recorded.tail_tip = k.p + r_te;
+            recorded.tail_tip_velocity = v_te;
+            let m_te = (k.p + r_te).cross(&f_te);
+            recorded.reactive += Vector6::new(f_te.x, f_te.y, f_te.z, m_te.x, m_te.y, m_te.z);
+        }
+
+        // Link i's inertia about O. Rigid: M_RB of the rod with its CG at
+        // p + c (Fossen eq. 3.44, parallel-axis theorem), equal to
+        // X^T Lambda_rigid X. Added: the spatial inertia
+        // [mu0 n n^T, mu1 n z^T; mu1 z n^T, mu2 z z^T] about p is
+        // mu0 a a^T + mu1 (a b^T + b a^T) + mu2 b b^T with a = [n; 0],
+        // b = [0; z]; X^T maps a to [n; p x n] and b to itself.
+        lambda_c += head::rigid_body_mass(mass, &(k.p + cvec), &i_rod);
+        let pxn = k.p.cross(&nn);
+        let a = [nn.x, nn.y, nn.z, pxn.x, pxn.y, pxn.z];
+        for c in 0..6 {
+            for r in 0..6 {
+                lambda_c[(r, c)] += lit::<S>(am.mu0) * a[r] * a[c];
+            }
+        }
+        for r in 0..6 {
+            lambda_c[(r, 5)] += lit::<S>(am.mu1) * a[r];
+            lambda_c[(5, r)] += lit::<S>(am.mu1) * a[r];
+        }
+        lambda_c[(5, 5)] += lit::<S>(am.mu2);
+
+        // Link i's applied minus bias wrench, moment moved from p to O:
+        // X^T [f; m] = [f; m + p x f].
+        let f_i = wrench_f - f_rigid - f_added;
+        let m_i = wrench_m - t_rigid - t_added + k.p.cross(&f_i);
+        wrench_c += Vector6::new(f_i.x, f_i.y, f_i.z, m_i.x, m_i.y, m_i.z);
+
+        // Joint i's motion axis at O: s_i = [p_i x z; z] (a rotation
+        // about z through p_i), so that J_k u = X_k (nu + sum_{i<=k}
+        // s_i dtheta_i). Kane's sums then collapse to
+        // M_{h,i} = Lambda^c_i s_i, M_{ij} = s_i^T Lambda^c_j s_j (i <= j)
+        // and rhs_i = s_i^T W^c_i; column i of the head rows is kept
+        // in `joint_force[i]`.
+        let force = lambda_c.column(0) * k.p.y - lambda_c.column(1) * k.p.x + lambda_c.column(5);
+        ws.joint_force[i] =
+            Vector6::new(force[0], force[1], force[2], force[3], force[4], force[5]);
+        ws.rhs[NH + i] = k.p.y * wrench_c[0] - k.p.x * wrench_c[1] + wrench_c[5];
+    }
+    Composite {
+        inertia: lambda_c,
+        wrench: wrench_c,
+    }
+}
+
+/// M and rhs: the head block M_hh = M_RB + M_A + Lambda^c_1 with rhs_h =
+/// rhs_head + W^c_1, the head-joint blocks M_{h,j} = Lambda^c_j s_j, the
+/// joint-joint block M_ij = s_i . (Lambda^c_j s_j) for i <= j; then the
+/// servos: their torques join the joints' rows of rhs and the reflected
+/// rotor inertia the diagonal (a passive joint's spring and damper torque
+/// joins rhs instead). Each servo is commanded with the held
+/// `command` if there is one, else with the continuous reference.
+fn mass_matrix_and_rhs<S: Real>(
+    body: &Body,
+    inputs: &Inputs<S>,
+    head: &HeadTerms<S>,
+    composite: &Composite<S>,
+    command: Option<&[f64]>,
+    ws: &mut Workspace<S>,
+) {
+    let p = &body.params;
+    let n = body.tail.len();
+    let dof = NH + n;
+    let m_hh = head.mass + composite.inertia;
+    ws.mass.fixed_view_mut::<NH, NH>(0, 0).copy_from(&m_hh);
+    let rhs_h = head.rhs + composite.wrench;
+    ws.rhs.fixed_rows_mut::<NH>(0).copy_from(&rhs_h);
+    for j in 0..n {
+        let f = ws.joint_force[j];
+        ws.mass.fixed_view_mut::<NH, 1>(0, NH + j).copy_from(&f);
+        ws.mass
+            .fixed_view_mut::<1, NH>(NH + j, 0)
+            .copy_from(&f.transpose());
+        // s_i . F_j for i <= j.
+        for i in 0..=j {
+            let pi = ws.links[i].p;
+            let m_ij = pi.y * f[0] - pi.x * f[1] + f[5];
+            ws.mass[(NH + i, NH + j)] = m_ij;
+            ws.mass[(NH + j, NH + i)] = m_ij;
+        }
+    }
+    debug_assert_eq!(ws.mass.nrows(), dof);
+
+    // Servos drive the joints; the reflected rotor inertia adds to M. A
+    // passive joint's spring and damper act instead.
+    let motor = p.servo.constants_at(inputs.servo_voltage);
+    for i in 0..n {
+        if let JointDrive::Passive { stiffness, damping } = body.tail.links[i].drive {
+            let torque = lit::<S>(-stiffness) * ws.theta[i] - lit::<S>(damping) * ws.dtheta[i];
+            ws.servo[i] = ServoState {
+                torque,
+                shaft_power: torque * ws.dtheta[i],
+                ..ServoState::default()
+            };
+            ws.rhs[NH + i] += torque;
+            continue;
+        }
+        ws.mass[(NH + i, NH + i)] += lit::<S>(p.servo.rotor_inertia);
+        if !p.ideal_servo {
+            let theta_cmd = command.map_or(ws.theta_ref[i], |c| lit(c[i]));
+            ws.servo[i] = servo_at(
+                &p.servo,
+                &motor,
+                inputs.servo_voltage,
+                theta_cmd,
+                ws.theta[i],
+                ws.dtheta[i],
+            );
+            ws.rhs[NH + i] += ws.servo[i].torque;
+        }
+    }
+}

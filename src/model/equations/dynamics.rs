@@ -1,0 +1,254 @@
+//! The fish's equations of motion as an ODE right-hand side: the joint
+//! references, the assembled M u_dot = rhs with its prescribed coordinates
+//! eliminated, its solution and the state derivative (see the model's
+//! equations in [`fish`](crate::model::fish)).
+
+use nalgebra::Vector6;
+
+use super::assembly::assemble;
+use super::body::Body;
+use super::layout::{Layout, NH};
+use super::record::record_outputs;
+use super::workspace::Workspace;
+use crate::model::fish::error::ModelError;
+use crate::model::fish::inputs::Inputs;
+use crate::model::fish::outputs::Outputs;
+use crate::model::integration::integrator::OdeSystem;
+use crate::model::numerics::linalg::solve_spd;
+use crate::model::numerics::real::{Real, lit};
+use crate::model::physics::kinematics;
+use crate::model::physics::wave::{BodyWave, fit_joints};
+
+/// Sign of the first joint's reference offset, so that a positive
+/// `tail_offset` turns the fish toward positive yaw (see `steering` test):
+/// the tail deflected to starboard (toward +y, a negative joint angle about
+/// +z) acts like a rudder and thrust vector that yaw the nose to starboard.
+const STEERING_SIGN: f64 = -1.0;
+
+/// Joint references, their rates and accelerations at `phase`, written to
+/// `ws.theta_ref`, `ws.dtheta` (reference rates) and `ws.ddtheta_ref`.
+///
+/// The wave module fits the links to the wave in the (xi, h) plane, where xi
+/// runs tailward (-x) and h to starboard (+y): counter-clockwise there is a
+/// rotation about -z, so a joint angle about +z is minus the fitted angle.
+pub(in crate::model) fn joint_references<S: Real>(
+    body: &Body,
+    inputs: &Inputs<S>,
+    phase: S,
+    omega: S,
+    ws: &mut Workspace<S>,
+) {
+    let p = &body.params;
+    let wave = BodyWave {
+        c1: p.c1,
+        c2: p.c2,
+        amplitude: inputs.amplitude_scale,
+        wavenumber: lit::<S>(2.0 * std::f64::consts::PI) / inputs.wavelength,
+    };
+    // RK4's second and third stages share the phase: fit once (in f64;
+    // dual numbers are never cached, their key is None).
+    let key = (|| {
+        Some([
+            phase.bits()?,
+            wave.c1.to_bits(),
+            wave.c2.to_bits(),
+            wave.amplitude.bits()?,
+            wave.wavenumber.bits()?,
+        ])
+    })();
+    if key.is_none() || ws.wave_key != key {
+        fit_joints(&wave, &body.lengths, phase, &mut ws.wave_refs);
+        ws.wave_key = key;
+    }
+    for (i, r) in ws.wave_refs.iter().enumerate() {
+        let offset = if i == 0 {
+            inputs.tail_offset * lit::<S>(STEERING_SIGN)
+        } else {
+            S::zero()
+        };
+        ws.theta_ref[i] = -r.angle + offset;
+        ws.dtheta[i] = -r.d_angle * omega;
+        ws.ddtheta_ref[i] = -r.dd_angle * omega * omega;
+    }
+}
+
+/// The ODE right-hand side: the fish's dynamics with its inputs over a step.
+pub(in crate::model) struct Dynamics<'a> {
+    /// The fixed parts of the fish.
+    pub(in crate::model) body: &'a Body,
+    /// Scratch space, the memo and what the outputs read.
+    pub(in crate::model) ws: &'a mut Workspace,
+    /// The inputs at `t0` and their rates: `inputs + rates * (t - t0)`.
+    pub(in crate::model) inputs: Inputs,
+    pub(in crate::model) rates: Inputs,
+    pub(in crate::model) t0: f64,
+    /// Where to record forces and servo states (output evaluations only).
+    pub(in crate::model) record: Option<&'a mut Outputs>,
+    /// The held servo command, one reference per joint, when the servos
+    /// sample their command ([`command`](crate::model::fish::command)); `None`: the
+    /// servos see the continuous references.
+    pub(in crate::model) command: Option<&'a [f64]>,
+}
+
+impl<'a> Dynamics<'a> {
+    /// The dynamics with `inputs` held constant from `t0` (an output
+    /// refresh or a look at M), recording the outputs into `record` if given.
+    pub(in crate::model) fn held(
+        body: &'a Body,
+        ws: &'a mut Workspace,
+        inputs: &Inputs,
+        t0: f64,
+        record: Option<&'a mut Outputs>,
+        command: Option<&'a [f64]>,
+    ) -> Self {
+        Dynamics {
+            body,
+            ws,
+            inputs: *inputs,
+            rates: Inputs::CONSTANT,
+            t0,
+            record,
+            command,
+        }
+    }
+}
+
+impl OdeSystem for Dynamics<'_> {
+    type Error = ModelError;
+
+    fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), ModelError> {
+        // An evaluation at the arguments of the last one repeats it: dy from
+        // the memo, and the outputs from the workspace that evaluation left
+        // (the memo is valid only while the workspace is that evaluation's).
+        let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
+        if let Some(memo) = self.ws.memo.get(&inputs, y)
+            && memo.len() == dy.len()
+        {
+            dy.copy_from_slice(memo);
+            if let Some(rec) = self.record.as_deref_mut() {
+                record_outputs(self.body, self.ws, t, y, rec);
+            }
+            return Ok(());
+        }
+        self.ws.evaluations += 1;
+        let record = self.record.as_deref_mut();
+        evaluate(self.body, &inputs, self.command, t, y, dy, self.ws, record)?;
+        self.ws.memo.set(&inputs, y, dy);
+        Ok(())
+    }
+}
+
+/// The right-hand side dy = f(y, inputs) at time `t` (which only labels
+/// the outputs and the errors: the dynamics are autonomous) in any scalar
+/// `S`, and the outputs into `record` if given: M and rhs assembled
+/// ([`assemble`]), the prescribed coordinates eliminated, M u_dot = rhs
+/// solved by Cholesky, the pose rates eta_dot = J(eta) nu and the phase
+/// rate 2 pi tbf. Errors: the singular mass matrix, the pitch singularity,
+/// a value that is not finite (of the value part, for a dual number).
+#[allow(clippy::too_many_arguments)]
+pub(in crate::model) fn evaluate<S: Real>(
+    body: &Body,
+    inputs: &Inputs<S>,
+    command: Option<&[f64]>,
+    t: f64,
+    y: &[S],
+    dy: &mut [S],
+    ws: &mut Workspace<S>,
+    record: Option<&mut Outputs<S>>,
+) -> Result<(), ModelError> {
+    assemble(body, inputs, command, y, ws);
+    let p = &body.params;
+    let n = body.tail.len();
+    let layout = Layout { n };
+    let dof = NH + n;
+
+    eliminate_prescribed(body, dof, ws);
+
+    // Solve M u_dot = rhs by Cholesky (M is symmetric positive definite).
+    if !solve_spd(&mut ws.mass, &ws.rhs, &mut ws.udot) {
+        return Err(ModelError::SingularMassMatrix { time: t });
+    }
+
+    // eta_dot = J(eta) nu (the Euler angles' sines and cosines are those of
+    // `assemble`, from the same y).
+    if p.clamped {
+        dy[0..12].fill(S::zero());
+    } else {
+        let nu = Vector6::from_column_slice(&y[6..12]);
+        let eta_dot = kinematics::eta_dot_of(&ws.euler, &nu)
+            .ok_or(ModelError::PitchSingularity { time: t })?;
+        dy[0..6].copy_from_slice(eta_dot.as_slice());
+        dy[6..12].copy_from_slice(&ws.udot.as_slice()[0..6]);
+    }
+    for i in 0..n {
+        dy[Layout::THETA + i] = ws.dtheta[i];
+        dy[layout.dtheta() + i] = ws.udot[NH + i];
+    }
+    dy[layout.phase()] = lit::<S>(2.0 * std::f64::consts::PI) * inputs.tbf;
+    if dy.iter().any(|v| !v.re().is_finite()) {
+        return Err(ModelError::NonFinite { time: t });
+    }
+
+    if let Some(rec) = record {
+        record_outputs(body, ws, t, y, rec);
+    }
+    Ok(())
+}
+
+/// Moves the prescribed coordinates (the clamped head, the joints with
+/// ideal servos) to the right-hand side: their known accelerations times
+/// their columns of M leave rhs, and their rows become `u_dot_c = a_c`.
+/// The rows before elimination are kept in `ws.prescribed_mass` and
+/// `ws.prescribed_rhs`, from which the constraint forces are recorded.
+pub(in crate::model) fn eliminate_prescribed<S: Real>(
+    body: &Body,
+    dof: usize,
+    ws: &mut Workspace<S>,
+) {
+    // Prescribed accelerations: the clamped head, the ideal joints (the
+    // servo-driven ones: a passive joint moves freely).
+    let p = &body.params;
+    let head_prescribed = p.clamped;
+    let joints_prescribed = p.ideal_servo;
+    let is_prescribed = |c: usize| {
+        if c < NH {
+            head_prescribed
+        } else {
+            joints_prescribed && body.tail.links[c - NH].is_servo()
+        }
+    };
+    let prescribed_acc = |c: usize, ws: &Workspace<S>| {
+        if c < NH {
+            S::zero()
+        } else {
+            ws.ddtheta_ref[c - NH]
+        }
+    };
+    if head_prescribed || joints_prescribed {
+        ws.prescribed_mass.copy_from(&ws.mass);
+        ws.prescribed_rhs.copy_from(&ws.rhs);
+        for c in 0..dof {
+            if !is_prescribed(c) {
+                continue;
+            }
+            let acc = prescribed_acc(c, ws);
+            for r in 0..dof {
+                if !is_prescribed(r) {
+                    let m = ws.mass[(r, c)];
+                    ws.rhs[r] -= m * acc;
+                }
+            }
+        }
+        for c in 0..dof {
+            if !is_prescribed(c) {
+                continue;
+            }
+            for r in 0..dof {
+                ws.mass[(r, c)] = S::zero();
+                ws.mass[(c, r)] = S::zero();
+            }
+            ws.mass[(c, c)] = S::one();
+            ws.rhs[c] = prescribed_acc(c, ws);
+        }
+    }
+}

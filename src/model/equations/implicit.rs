@@ -1,0 +1,127 @@
+//! The stiff part of the fish's Jacobian, for the linearly implicit
+//! integrator ([`rosenbrock`](crate::model::integration::rosenbrock)).
+//!
+//! The only stiff mode of the fish is the servos' smoothed Coulomb friction
+//! tau_f = tau_c tanh(dtheta / omega_s): inside its band |dtheta| < omega_s
+//! its slope tau_c / omega_s (3.5 N m s at the defaults) adds to the joint's
+//! damping and makes eigenvalues of about -1070 and -258 1/s, against about
+//! 100 1/s for the rest of the spectrum (BENCHMARKS.md, sections 5 and 6).
+//! The friction torque enters the joint rows of M(theta) u_dot = rhs, so
+//!
+//! ```text
+//! A[:, dtheta_j] = - M^-1 e_j (tau_c / omega_s) sech^2(dtheta_j / omega_s)     (speed rows)
+//! A[theta_j, dtheta_j] = 1                                                   (theta_j' = dtheta_j)
+//! ```
+//!
+//! (e_j the joint's unit vector among the 6 + n generalized speeds; the
+//! column of M^-1 reaches the head's rows too, the recoil) is the part of
+//! df/dy that makes the system stiff; tau_c is the one at the supply
+//! ([`ServoParams::constants_at`](crate::model::physics::servo::ServoParams::constants_at),
+//! the rated one unpowered). A passive joint contributes its damper the
+//! same way; a joint with an ideal servo (prescribed) nothing, as its rows
+//! do not depend on its state.
+//!
+//! Everything else in df/dy is left out, on purpose: the W-method keeps its
+//! order with any A, but its error constants grow with A. Measured with
+//! `max_step` 2 ms and the tolerance loose (every step at 2 ms), the
+//! position error after 4 s at the defaults against RK4 at 0.1 ms was
+//! 1.7e-6 m with this A, 3.2e-6 m with the whole d tau / d dtheta (adding
+//! back-EMF and Kd) and 1.2e-5 m with d tau / d theta as well (the loop's
+//! stiffness); 1.1e-8 m with A = 0, where the method is explicit (and
+//! unstable in the band at steps beyond about 3 ms). A is thus the least
+//! that removes the band's stability limit (BENCHMARKS.md, section 5).
+
+use super::assembly::assemble;
+use super::dynamics::{Dynamics, eliminate_prescribed};
+use super::layout::{Layout, NH};
+use crate::model::fish::error::ModelError;
+use crate::model::integration::integrator::OdeSystem;
+use crate::model::integration::rosenbrock::ColumnJacobian;
+use crate::model::numerics::linalg::{cholesky_in_place, cholesky_solve_in_place};
+use crate::model::physics::tail::JointDrive;
+
+impl ColumnJacobian for Dynamics<'_> {
+    /// The joints' rates: n columns.
+    fn jacobian_columns(&self) -> usize {
+        self.body.tail.len()
+    }
+
+    fn approximate_jacobian(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        f: &mut [f64],
+        cols: &mut [usize],
+        a: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let n = self.body.tail.len();
+        let layout = Layout { n };
+        let len = y.len();
+        let dof = NH + n;
+        if cols.len() != n || a.len() != n * len || len != layout.len() {
+            return Err(ModelError::InvalidInput(format!(
+                "a Jacobian of {} columns of {len} asked, {n} of {} expected",
+                cols.len(),
+                layout.len()
+            )));
+        }
+        // The workspace is y's evaluation after this (normally a memo hit:
+        // the integrator has just evaluated f(t, y)).
+        self.derivative(t, y, f)?;
+        let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
+        if !(7..=10).contains(&dof) {
+            // Outside the sizes of `solve_spd`'s fixed path the solve left
+            // its factor in `ws.mass`: assemble M again at the same (t, y),
+            // which leaves the workspace as the evaluation left it.
+            assemble(self.body, &inputs, self.command, y, self.ws);
+            eliminate_prescribed(self.body, dof, self.ws);
+            self.ws.memo.set(&inputs, y, f);
+        }
+        let ws = &mut *self.ws;
+        ws.implicit_factor.resize(dof * dof, 0.0);
+        ws.implicit_column.resize(dof, 0.0);
+        ws.implicit_factor.copy_from_slice(ws.mass.as_slice());
+        if !cholesky_in_place(&mut ws.implicit_factor, dof) {
+            return Err(ModelError::SingularMassMatrix { time: t });
+        }
+        a.fill(0.0);
+        let p = &self.body.params;
+        for j in 0..n {
+            cols[j] = layout.dtheta() + j;
+            let link = &self.body.tail.links[j];
+            let d_rate = match link.drive {
+                JointDrive::Passive { damping, .. } => -damping,
+                _ if p.ideal_servo => continue,
+                _ => {
+                    let supply = inputs.servo_voltage;
+                    let tau_c = if supply > 0.0 {
+                        p.servo.constants_at(supply).friction_torque
+                    } else {
+                        p.servo.friction_torque
+                    };
+                    let w = p.servo.friction_smoothing_rate;
+                    let th = (ws.dtheta[j] / w).tanh();
+                    -tau_c / w * (1.0 - th * th)
+                }
+            };
+            // theta_j' = dtheta_j.
+            a[j * len + Layout::THETA + j] = 1.0;
+            if !d_rate.is_finite() {
+                return Err(ModelError::NonFinite { time: t });
+            }
+            let column = &mut ws.implicit_column;
+            column.fill(0.0);
+            column[NH + j] = 1.0;
+            cholesky_solve_in_place(&ws.implicit_factor, dof, column);
+            for (k, &m_inv) in column.iter().enumerate() {
+                let row = if k < NH {
+                    Layout::NU + k
+                } else {
+                    layout.dtheta() + (k - NH)
+                };
+                a[j * len + row] = m_inv * d_rate;
+            }
+        }
+        Ok(())
+    }
+}
