@@ -6,12 +6,14 @@
 //!
 //! - [`fish`]: the [`Fish`] as its users drive it (the FMU's adapter,
 //!   the tests, the tools): its state and clock, the advance in time with
-//!   the integrator its parameters choose, the servos' held command, and the
-//!   types of what goes in and out ([`Inputs`], [`Outputs`], [`ModelError`]).
+//!   the integrator its parameters choose (how far one advance may go: its
+//!   step policy), the servos' held command, the parameters' validation.
 //! - [`equations`]: the equations of motion M(theta) u_dot = rhs, assembled
 //!   by Kane's method from the physics, solved, and handed to the
 //!   integrators as the right-hand side dy/dt; their exact directional
 //!   derivatives.
+//! - [`io`]: what goes in and out of the model: [`Inputs`], [`Outputs`]
+//!   and [`ModelError`], read and written by the layers above.
 //! - [`integration`]: the ODE solvers (RK4, DOPRI5, ROS34PW2, DOP853 and
 //!   the step control the adaptive ones share); they see a right-hand side
 //!   through [`integration::integrator::OdeSystem`] and know nothing of fish.
@@ -27,11 +29,13 @@
 //! `physics/` and reads formulas with no bookkeeping; one who wants to know
 //! how the forces become accelerations opens `equations/`; one who wants
 //! another integrator opens `integration/`, whose solvers can be tested on
-//! any ODE; and `fish/` is the one place that ties them together in time.
+//! any ODE; `io/` holds the types the others pass between them; and
+//! `fish/` is the one place that ties them together in time.
 
 pub mod equations;
 pub mod fish;
 pub mod integration;
+pub mod io;
 pub mod numerics;
 pub mod physics;
 #[cfg(test)]
@@ -39,8 +43,8 @@ pub(crate) mod test_support;
 
 pub use equations::jacobian::Tangent;
 pub use fish::Fish;
-pub use fish::error::ModelError;
-pub use fish::inputs::Inputs;
-pub use fish::outputs::{JointOutput, Outputs};
+pub use io::error::ModelError;
+pub use io::inputs::Inputs;
+pub use io::outputs::{JointOutput, Outputs};
 pub use numerics::real::Real;
 pub use physics::params::Params;

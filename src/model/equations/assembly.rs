@@ -16,11 +16,10 @@
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
 use super::body::Body;
-use super::dynamics::{Dynamics, joint_references};
 use super::layout::{Layout, NH};
+use super::references::joint_references;
 use super::workspace::{LinkKinematics, Recorded, Workspace};
-use crate::model::fish::error::ModelError;
-use crate::model::fish::inputs::Inputs;
+use crate::model::io::inputs::Inputs;
 use crate::model::numerics::real::{Real, lit};
 use crate::model::physics::drag;
 use crate::model::physics::head;
@@ -29,16 +28,6 @@ use crate::model::physics::kinematics;
 use crate::model::physics::lighthill::trailing_edge_force;
 use crate::model::physics::servo::{ServoState, servo_at};
 use crate::model::physics::tail::JointDrive;
-
-impl Dynamics<'_> {
-    /// Builds M and rhs at (t, y) ([`assemble`]) with the inputs at t.
-    /// Returns the inputs used.
-    pub(in crate::model) fn assemble(&mut self, t: f64, y: &[f64]) -> Result<Inputs, ModelError> {
-        let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
-        assemble(self.body, &inputs, self.command, y, self.ws);
-        Ok(inputs)
-    }
-}
 
 /// Builds M and rhs at state `y` for `inputs` (and the held servo
 /// `command`, if any), in any scalar `S`; leaves theta, dtheta (actual),
@@ -90,8 +79,7 @@ fn joint_angles<S: Real>(body: &Body, inputs: &Inputs<S>, y: &[S], ws: &mut Work
     let n = body.tail.len();
     let layout = Layout { n };
     let phase = y[layout.phase()];
-    let omega_wave = lit::<S>(2.0 * std::f64::consts::PI) * inputs.tbf;
-    joint_references(body, inputs, phase, omega_wave, ws);
+    joint_references(body, inputs, phase, ws);
     for i in 0..n {
         if body.params.ideal_servo && body.tail.links[i].is_servo() {
             ws.theta[i] = ws.theta_ref[i];

@@ -4,7 +4,7 @@
 
 use nalgebra::{Matrix3, Matrix6, Vector3};
 
-use crate::model::fish::error::ModelError;
+use crate::model::io::error::ModelError;
 use crate::model::physics::drag::HeadDrag;
 use crate::model::physics::head;
 use crate::model::physics::params::Params;

@@ -1,7 +1,7 @@
-//! The fish's equations of motion as an ODE right-hand side: the joint
-//! references, the assembled M u_dot = rhs with its prescribed coordinates
-//! eliminated, its solution and the state derivative (see the model's
-//! equations in [`fish`](crate::model::fish)).
+//! The fish's equations of motion as an ODE right-hand side: the assembled
+//! M u_dot = rhs with its prescribed coordinates eliminated, its solution
+//! and the state derivative (see the model's equations in
+//! [`fish`](crate::model::fish)).
 
 use nalgebra::Vector6;
 
@@ -10,67 +10,13 @@ use super::body::Body;
 use super::layout::{Layout, NH};
 use super::record::record_outputs;
 use super::workspace::Workspace;
-use crate::model::fish::error::ModelError;
-use crate::model::fish::inputs::Inputs;
-use crate::model::fish::outputs::Outputs;
 use crate::model::integration::integrator::OdeSystem;
+use crate::model::io::error::ModelError;
+use crate::model::io::inputs::Inputs;
+use crate::model::io::outputs::Outputs;
 use crate::model::numerics::linalg::solve_spd;
-use crate::model::numerics::real::{Real, lit};
+use crate::model::numerics::real::Real;
 use crate::model::physics::kinematics;
-use crate::model::physics::wave::{BodyWave, fit_joints};
-
-/// Sign of the first joint's reference offset, so that a positive
-/// `tail_offset` turns the fish toward positive yaw (see `steering` test):
-/// the tail deflected to starboard (toward +y, a negative joint angle about
-/// +z) acts like a rudder and thrust vector that yaw the nose to starboard.
-const STEERING_SIGN: f64 = -1.0;
-
-/// Joint references, their rates and accelerations at `phase`, written to
-/// `ws.theta_ref`, `ws.dtheta` (reference rates) and `ws.ddtheta_ref`.
-///
-/// The wave module fits the links to the wave in the (xi, h) plane, where xi
-/// runs tailward (-x) and h to starboard (+y): counter-clockwise there is a
-/// rotation about -z, so a joint angle about +z is minus the fitted angle.
-pub(in crate::model) fn joint_references<S: Real>(
-    body: &Body,
-    inputs: &Inputs<S>,
-    phase: S,
-    omega: S,
-    ws: &mut Workspace<S>,
-) {
-    let p = &body.params;
-    let wave = BodyWave {
-        c1: p.c1,
-        c2: p.c2,
-        amplitude: inputs.amplitude_scale,
-        wavenumber: lit::<S>(2.0 * std::f64::consts::PI) / inputs.wavelength,
-    };
-    // RK4's second and third stages share the phase: fit once (in f64;
-    // dual numbers are never cached, their key is None).
-    let key = (|| {
-        Some([
-            phase.bits()?,
-            wave.c1.to_bits(),
-            wave.c2.to_bits(),
-            wave.amplitude.bits()?,
-            wave.wavenumber.bits()?,
-        ])
-    })();
-    if key.is_none() || ws.wave_key != key {
-        fit_joints(&wave, &body.lengths, phase, &mut ws.wave_refs);
-        ws.wave_key = key;
-    }
-    for (i, r) in ws.wave_refs.iter().enumerate() {
-        let offset = if i == 0 {
-            inputs.tail_offset * lit::<S>(STEERING_SIGN)
-        } else {
-            S::zero()
-        };
-        ws.theta_ref[i] = -r.angle + offset;
-        ws.dtheta[i] = -r.d_angle * omega;
-        ws.ddtheta_ref[i] = -r.dd_angle * omega * omega;
-    }
-}
 
 /// The ODE right-hand side: the fish's dynamics with its inputs over a step.
 pub(in crate::model) struct Dynamics<'a> {
@@ -110,6 +56,16 @@ impl<'a> Dynamics<'a> {
             record,
             command,
         }
+    }
+}
+
+impl Dynamics<'_> {
+    /// Builds M and rhs at (t, y) ([`assemble`]) with the inputs at t.
+    /// Returns the inputs used.
+    pub(in crate::model) fn assemble(&mut self, t: f64, y: &[f64]) -> Result<Inputs, ModelError> {
+        let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
+        assemble(self.body, &inputs, self.command, y, self.ws);
+        Ok(inputs)
     }
 }
 
@@ -184,7 +140,7 @@ pub(in crate::model) fn evaluate<S: Real>(
         dy[Layout::THETA + i] = ws.dtheta[i];
         dy[layout.dtheta() + i] = ws.udot[NH + i];
     }
-    dy[layout.phase()] = lit::<S>(2.0 * std::f64::consts::PI) * inputs.tbf;
+    dy[layout.phase()] = inputs.omega();
     if dy.iter().any(|v| !v.re().is_finite()) {
         return Err(ModelError::NonFinite { time: t });
     }

@@ -34,9 +34,9 @@
 use super::assembly::assemble;
 use super::dynamics::{Dynamics, eliminate_prescribed};
 use super::layout::{Layout, NH};
-use crate::model::fish::error::ModelError;
 use crate::model::integration::integrator::OdeSystem;
 use crate::model::integration::rosenbrock::ColumnJacobian;
+use crate::model::io::error::ModelError;
 use crate::model::numerics::linalg::{cholesky_in_place, cholesky_solve_in_place};
 use crate::model::physics::tail::JointDrive;
 

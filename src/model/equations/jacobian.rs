@@ -16,9 +16,9 @@ use super::body::Body;
 use super::dynamics::evaluate;
 use super::layout::Layout;
 use super::workspace::Workspace;
-use crate::model::fish::error::ModelError;
-use crate::model::fish::inputs::Inputs;
-use crate::model::fish::outputs::{JointOutput, Outputs};
+use crate::model::io::error::ModelError;
+use crate::model::io::inputs::Inputs;
+use crate::model::io::outputs::{JointOutput, Outputs};
 
 /// What one directional derivative gives: the outputs, with the state
 /// ([`Outputs::state`]) and dy/dt ([`Outputs::state_rate`]), evaluated on

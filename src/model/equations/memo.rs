@@ -1,6 +1,6 @@
 //! The evaluation cache: the last successful derivative evaluation.
 
-use crate::model::fish::inputs::Inputs;
+use crate::model::io::inputs::Inputs;
 
 /// The last successful derivative evaluation: the inputs in effect and the
 /// state y (bit patterns), and f(y). The body is fixed for a [`Fish`](crate::model::Fish) and

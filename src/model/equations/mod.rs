@@ -5,7 +5,8 @@
 //! (`dynamics.rs`), the outputs recorded from the solution (`record.rs`),
 //! the exact directional derivatives of all of it ([`jacobian`]) and the
 //! stiff part of its Jacobian for the linearly implicit integrator
-//! (`implicit.rs`). The scratch space of one evaluation and its memo are
+//! (`implicit.rs`). The joint references at a phase, the body wave's fit
+//! cached, are `references.rs`; the scratch space of one evaluation and its memo are
 //! `workspace.rs` and `memo.rs`; where each coordinate lives in the state
 //! vector, `layout.rs`.
 
@@ -17,4 +18,5 @@ pub mod jacobian;
 pub(in crate::model) mod layout;
 pub(in crate::model) mod memo;
 pub(in crate::model) mod record;
+pub(in crate::model) mod references;
 pub(in crate::model) mod workspace;

@@ -7,7 +7,7 @@ use nalgebra::{Vector3, Vector6};
 use super::body::Body;
 use super::layout::NH;
 use super::workspace::Workspace;
-use crate::model::fish::outputs::{JointOutput, Outputs};
+use crate::model::io::outputs::{JointOutput, Outputs};
 use crate::model::numerics::real::{Real, lit};
 use crate::model::physics::kinematics;
 use crate::model::physics::servo::ServoState;

@@ -55,9 +55,6 @@
 
 pub mod clock;
 pub mod command;
-pub mod error;
-pub mod inputs;
-pub mod outputs;
 pub mod step_policy;
 mod validation;
 
@@ -67,9 +64,10 @@ use self::clock::Clock;
 use self::command::CommandHold;
 use self::step_policy::Plan;
 use crate::model::equations::body::Body;
-use crate::model::equations::dynamics::{Dynamics, joint_references};
+use crate::model::equations::dynamics::Dynamics;
 use crate::model::equations::jacobian::{self, Tangent};
 use crate::model::equations::layout::Layout;
+use crate::model::equations::references::joint_references;
 use crate::model::equations::workspace::Workspace;
 use crate::model::integration::adaptive::{AdaptiveError, Dopri5, StepProposal};
 use crate::model::integration::dop853::Dop853;
@@ -79,9 +77,9 @@ use crate::model::integration::step_control::AdaptiveIntegrator;
 use crate::model::physics::params::Params;
 use crate::model::physics::tail::Link;
 
-pub use self::error::ModelError;
-pub use self::inputs::Inputs;
-pub use self::outputs::{JointOutput, Outputs};
+pub use crate::model::io::error::ModelError;
+pub use crate::model::io::inputs::Inputs;
+pub use crate::model::io::outputs::{JointOutput, Outputs};
 
 /// The robotic fish: parameters, state and the scratch space to advance it.
 #[derive(Debug, Clone)]
@@ -172,10 +170,7 @@ impl Fish {
     /// ideal-servo or a stiff servo run does not begin with a jerk).
     pub fn place_tail_on_reference(&mut self, inputs: &Inputs) -> Result<(), ModelError> {
         let layout = self.layout();
-        let phase = self.state[layout.phase()];
-        let omega = 2.0 * std::f64::consts::PI * inputs.tbf;
-        self.ws.memo.invalidate();
-        joint_references(&self.body, inputs, phase, omega, &mut self.ws);
+        self.references_now(inputs);
         for i in 0..layout.n {
             self.state[Layout::THETA + i] = self.ws.theta_ref[i];
             self.state[layout.dtheta() + i] = self.ws.dtheta[i];
@@ -258,13 +253,19 @@ impl Fish {
         command_period_of(&self.body.params)
     }
 
+    /// The joint references, their rates and accelerations at the state's
+    /// phase with `inputs`, into the workspace (which then no longer holds
+    /// the last evaluation: its memo is invalidated).
+    fn references_now(&mut self, inputs: &Inputs) {
+        let phase = self.state[self.layout().phase()];
+        self.ws.memo.invalidate();
+        joint_references(&self.body, inputs, phase, &mut self.ws);
+    }
+
     /// Samples the held command at time `t` (the state's phase and the
     /// inputs then) as the one of update instant `index`.
     fn sample_command(&mut self, inputs: &Inputs, index: i64) {
-        let phase = self.state[self.layout().phase()];
-        let omega = 2.0 * std::f64::consts::PI * inputs.tbf;
-        self.ws.memo.invalidate();
-        joint_references(&self.body, inputs, phase, omega, &mut self.ws);
+        self.references_now(inputs);
         let references = self.ws.theta_ref.clone();
         self.command = Some(CommandHold { index, references });
     }

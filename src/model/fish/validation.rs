@@ -1,7 +1,7 @@
 //! The physical ranges of the parameters.
 
-use super::error::ModelError;
 use super::step_policy::{MAX_TOLERANCE, MIN_TOLERANCE};
+use crate::model::io::error::ModelError;
 use crate::model::physics::params::Params;
 
 impl Params {

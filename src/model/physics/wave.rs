@@ -345,6 +345,42 @@ fn nan_reference<S: Real>() -> JointReference<S> {
     }
 }
 
+/// Sign of the first joint's reference offset, so that a positive
+/// `tail_offset` turns the fish toward positive yaw (see `steering` test):
+/// the tail deflected to starboard (toward +y, a negative joint angle about
+/// +z) acts like a rudder and thrust vector that yaw the nose to starboard.
+pub const STEERING_SIGN: f64 = -1.0;
+
+/// The joints' references about the head's +z axis from the fitted
+/// references `fits` (relative angles in the (xi, h) plane and their
+/// derivatives with respect to the phase), at the wave's angular frequency
+/// `omega`, with the steering offset `tail_offset` on the first joint:
+/// theta_ref_i = -angle_i (+ [`STEERING_SIGN`] tail_offset for i = 0),
+/// dtheta_ref_i = -d_angle_i omega and ddtheta_ref_i = -dd_angle_i omega^2
+/// (d/dt = omega d/dphi at a constant frequency). The fit works in the
+/// (xi, h) plane, where xi runs tailward (-x) and h to starboard (+y):
+/// counter-clockwise there is a rotation about -z, so a joint angle about
+/// +z is minus the fitted angle. Writes one entry per fit into each slice.
+pub fn joint_references<S: Real>(
+    fits: &[JointReference<S>],
+    omega: S,
+    tail_offset: S,
+    theta_ref: &mut [S],
+    dtheta_ref: &mut [S],
+    ddtheta_ref: &mut [S],
+) {
+    for (i, r) in fits.iter().enumerate() {
+        let offset = if i == 0 {
+            tail_offset * lit::<S>(STEERING_SIGN)
+        } else {
+            S::zero()
+        };
+        theta_ref[i] = -r.angle + offset;
+        dtheta_ref[i] = -r.d_angle * omega;
+        ddtheta_ref[i] = -r.dd_angle * omega * omega;
+    }
+}
+
 /// Joint references of a chain of links of the given lengths whose joint
 /// points all lie on the wave at phase phi; writes one per link into `out`.
 ///

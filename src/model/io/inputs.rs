@@ -2,12 +2,13 @@
 //! their validation.
 
 use super::error::ModelError;
+use crate::model::numerics::real::{Real, lit};
 
 /// The control inputs of the fish. Defaults: the FMU's start values.
 #[derive(Debug, Clone, Copy, PartialEq)]
 ///
 /// The scalar `S` is `f64`, or a dual number for the derivatives with
-/// respect to the inputs ([`Real`](crate::model::Real)).
+/// respect to the inputs ([`Real`]).
 pub struct Inputs<S = f64> {
     /// Tail-beat frequency f \[Hz\]. Default 1.
     pub tbf: S,
@@ -48,6 +49,19 @@ impl<S: Copy> Inputs<S> {
             tail_offset: a[4],
             ballast: a[5],
         }
+    }
+}
+
+impl<S: Real> Inputs<S> {
+    /// The wave's angular frequency omega = 2 pi f \[rad/s\]: the rate of
+    /// its phase and the factor from d/dphi to d/dt.
+    pub fn omega(&self) -> S {
+        lit::<S>(std::f64::consts::TAU) * self.tbf
+    }
+
+    /// The wavenumber k = 2 pi / lambda \[rad/m\].
+    pub fn wavenumber(&self) -> S {
+        lit::<S>(std::f64::consts::TAU) / self.wavelength
     }
 }
 

@@ -1,7 +1,5 @@
 //! Why the model could not be built or advanced.
 
-use super::step_policy::{ADAPTIVE_STEPS_PER_SPAN, BUDGET_SPAN};
-
 /// Why the model could not be built or advanced.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ModelError {
@@ -19,12 +17,12 @@ pub enum ModelError {
     /// this time \[s\] and step \[s\].
     StepSizeTooSmall { time: f64, step: f64 },
     /// The adaptive integrator attempted its budget of steps for one advance
-    /// (see [`adaptive_step_budget`](super::step_policy::adaptive_step_budget))
+    /// (see [`adaptive_step_budget`](crate::model::fish::step_policy::adaptive_step_budget))
     /// and reached only this time \[s\].
     TooManySteps { time: f64, attempts: u64 },
     /// A step \[s\] longer than one advance may take (the limit \[s\]: 10^7
     /// internal steps with RK4, the budget with the adaptive integrator, see
-    /// [`plan`](super::step_policy::plan)); refused before any work.
+    /// [`plan`](crate::model::fish::step_policy::plan)); refused before any work.
     StepTooLong { step: f64, limit: f64 },
 }
 
@@ -58,9 +56,9 @@ impl std::fmt::Display for ModelError {
             ModelError::TooManySteps { time, attempts } => {
                 write!(
                     f,
-                    "the adaptive integrator attempted {attempts} steps and reached only \
-                     t = {time} s (more than {ADAPTIVE_STEPS_PER_SPAN} per {BUDGET_SPAN} s: \
-                     raise the tolerance, make the model less stiff or take a shorter step)"
+                    "the adaptive integrator attempted {attempts} steps, the budget of this \
+                     advance, and reached only t = {time} s (raise the tolerance, make the \
+                     model less stiff or take a shorter step)"
                 )
             }
             ModelError::StepTooLong { step, limit } => {

@@ -54,7 +54,7 @@ pub struct Outputs<S = f64> {
     /// The joints, from the head to the TE.
     pub joints: Vec<JointOutput<S>>,
     /// The state vector y at this instant, in the layout of
-    /// [`Fish::state`](super::Fish::state): \[eta(6), nu(6), theta(n),
+    /// [`Fish::state`](crate::model::Fish::state): \[eta(6), nu(6), theta(n),
     /// dtheta(n), phase\]. With ideal servos its joint angles and rates are
     /// the integrated ones, which follow the references (`joints`) to the
     /// integrator's accuracy.
