@@ -5,27 +5,26 @@
 //!    rates (on the references with ideal servos);
 //! 2. [`link_kinematics`]: each joint's position, velocity and bias
 //!    acceleration relative to the head, from the head to the TE;
-//! 3. [`head_terms`]: Fossen's rigid body with added mass, drag and
-//!    restoring forces;
+//! 3. [`head_terms`]: Fossen's rigid body with added mass, and the applied
+//!    forces on the head ([`HeadForces`](super::forces::HeadForces));
 //! 4. [`tip_to_base`]: the composite inertia and wrench of links i..n about
-//!    the head origin, with each joint's column of the head rows and its
-//!    generalized force;
+//!    the head origin, with the applied forces on each link
+//!    ([`LinkForces`](super::forces::LinkForces)), each joint's column of the
+//!    head rows and its generalized force;
 //! 5. [`mass_matrix_and_rhs`]: M and rhs from the head block and the
 //!    composite sums, plus the servos' torques and rotor inertia.
 
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
 use super::body::Body;
+use super::forces::{HeadForce, HeadForces, HeadMotion, LinkForce, LinkForces, LinkMotion, Wrench};
 use super::layout::{Layout, NH};
 use super::references::joint_references;
 use super::workspace::{LinkKinematics, Recorded, Workspace};
 use crate::model::io::inputs::Inputs;
 use crate::model::numerics::real::{Real, lit};
-use crate::model::physics::drag;
 use crate::model::physics::head;
-use crate::model::physics::hydrostatics::gvect_of;
 use crate::model::physics::kinematics;
-use crate::model::physics::lighthill::trailing_edge_force;
 use crate::model::physics::servo::{ServoState, servo_at};
 use crate::model::physics::tail::JointDrive;
 
@@ -60,12 +59,8 @@ pub(in crate::model) fn assemble<S: Real>(
 
     joint_angles(body, inputs, y, ws);
     link_kinematics(body, ws);
-    let head = head_terms(body, inputs, &eta, &nu, &nu_r, ws);
-    let mut recorded = Recorded {
-        drag: -head.tau_d[0],
-        drag_power: -head.tau_d.dot(&nu_r),
-        ..Recorded::default()
-    };
+    let mut recorded = Recorded::default();
+    let head = head_terms(body, inputs, &eta, &nu, &nu_r, ws, &mut recorded);
     let composite = tip_to_base(body, &nu, &flow, ws, &mut recorded);
     mass_matrix_and_rhs(body, inputs, &head, &composite, command, ws);
 
@@ -125,19 +120,18 @@ fn link_kinematics<S: Real>(body: &Body, ws: &mut Workspace<S>) {
     }
 }
 
-/// The head's block of M and of rhs, and its drag.
+/// The head's block of M and of rhs.
 struct HeadTerms<S> {
     /// M_RB + M_A (Fossen eq. 6.3).
     mass: Matrix6<S>,
-    /// -C_RB(nu) nu - C_A(nu_r) nu_r + tau_D(nu_r) - g(eta).
+    /// -C_RB(nu) nu - C_A(nu_r) nu_r + the applied forces on the head
+    /// ([`HeadForces`]: tau_D(nu_r) - g(eta)).
     rhs: Vector6<S>,
-    /// tau_D(nu_r), the head's damping and drag.
-    tau_d: Vector6<S>,
 }
 
-/// Fossen's rigid body with added mass, drag and restoring forces
-/// (Fossen 2021, eq. 6.3); leaves the Euler angles' sines and cosines in
-/// the workspace.
+/// Fossen's rigid body with added mass (Fossen 2021, eq. 6.3) and the
+/// applied forces on the head ([`HeadForces`]); leaves the Euler angles'
+/// sines and cosines in the workspace.
 fn head_terms<S: Real>(
     body: &Body,
     inputs: &Inputs<S>,
@@ -145,22 +139,24 @@ fn head_terms<S: Real>(
     nu: &Vector6<S>,
     nu_r: &Vector6<S>,
     ws: &mut Workspace<S>,
+    recorded: &mut Recorded<S>,
 ) -> HeadTerms<S> {
-    let p = &body.params;
     let m_head = lit::<S>(body.head.mass) + inputs.ballast;
     let m_rb = head::rigid_body_mass(m_head, &body.head.r_g.map(lit), &body.head.inertia.map(lit));
     let m_a = body.head.added_mass.map(lit::<S>);
     let c_rb = head::coriolis_force(&m_rb, nu);
     let c_a = head::coriolis_force_symmetrised(&body.head.added_mass_symmetrised, nu_r);
-    let tau_d = drag::head_drag(&body.head.drag, nu_r);
-    let weight = m_head * lit::<S>(p.gravity);
-    let buoyancy = lit::<S>(p.water_density * p.gravity * body.head.volume);
     ws.euler = kinematics::EulerTrig::new(eta[3], eta[4], eta[5]);
-    let g = gvect_of(weight, buoyancy, &ws.euler, &body.head.r_g, &body.head.r_b);
+    let mut rhs = -c_rb - c_a;
+    let motion = HeadMotion {
+        euler: &ws.euler,
+        nu_r,
+        mass: m_head,
+    };
+    HeadForces::add(body, &motion, &mut rhs, recorded);
     HeadTerms {
         mass: m_rb + m_a,
-        rhs: -c_rb - c_a + tau_d - g,
-        tau_d,
+        rhs,
     }
 }
 
@@ -216,38 +212,21 @@ fn tip_to_base<S: Real>(
 
         // Water carried by the link (Kirchhoff per link, relative velocity).
         let nn = k.n;
-        let w_n = nn.dot(&v_rel);
-        let omega_z = omega_i.z;
         let (f_added, t_added) = am.momentum_rate(&nn, &omega_i, &w0, &v_rel, &a_bias, &alpha_bias);
 
-        // Cross-flow drag along the link (normal velocity w0 + s Omega_z).
-        let mut f_drag = S::zero();
-        let mut m_drag = S::zero();
-        for strip in &body.tail.strips[i] {
-            let w_s = w_n + omega_z * lit::<S>(strip.s);
-            let f = drag::cross_flow(strip.coefficient, w_s) * lit::<S>(strip.ds);
-            f_drag += f;
-            m_drag += f * lit::<S>(strip.s);
-            recorded.drag_power -= f * w_s;
-        }
-        let mut wrench_f = nn * f_drag;
-        let mut wrench_m = z * m_drag;
-        recorded.drag -= wrench_f.x;
-
-        // Trailing edge: Lighthill's shed-momentum term on the last link.
-        if i + 1 == n {
-            let r_te = k.e * lit::<S>(link.length);
-            let v_te = v_rel + omega_i.cross(&r_te);
-            let tau = -k.e;
-            let f_te = trailing_edge_force(body.tail.te_virtual_mass, &v_te, &tau, &nn);
-            wrench_f += f_te;
-            wrench_m += r_te.cross(&f_te);
-            recorded.shed_power -= f_te.dot(&v_te);
-            recorded.tail_tip = k.p + r_te;
-            recorded.tail_tip_velocity = v_te;
-            let m_te = (k.p + r_te).cross(&f_te);
-            recorded.reactive += Vector6::new(f_te.x, f_te.y, f_te.z, m_te.x, m_te.y, m_te.z);
-        }
+        // The applied forces on the link (the cross-flow drag along it,
+        // Lighthill's reactive force at the trailing edge).
+        let motion = LinkMotion {
+            index: i,
+            kinematics: &k,
+            omega: omega_i,
+            v_rel,
+        };
+        let applied = LinkForces::on(body, &motion, recorded).unwrap_or(Wrench {
+            force: Vector3::zeros(),
+            moment: Vector3::zeros(),
+        });
+        let (wrench_f, wrench_m) = (applied.force, applied.moment);
 
         // Link i's inertia about O. Rigid: M_RB of the rod with its CG at
         // p + c (Fossen eq. 3.44, parallel-axis theorem), equal to
