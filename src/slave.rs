@@ -1,12 +1,11 @@
 //! The fish behind the generic FMI layer: the adapter between the layer's
-//! [`Values`] and the model's [`Params`], [`Inputs`] and outputs (through
+//! [`Values`] and the model's [`Params`](crate::model::Params), [`Inputs`] and outputs (through
 //! the bindings of the table, [`crate::table`]), the step's errors as FMI
 //! statuses, and the model's FMU state as bytes.
 
 use crate::model::fish::clock::Clock;
 use crate::model::fish::command::CommandHold;
-use crate::model::physics::tail::Link;
-use crate::model::{Fish, Inputs, ModelError, Params};
+use crate::model::{Fish, Inputs, ModelError};
 use crate::table::{TailTable, links2};
 use fmi_layer::machine::Interface;
 use fmi_layer::model_exchange::{ModelExchange, ModelExchangeHooks, states};
@@ -31,12 +30,6 @@ pub type FishSlave = FishSlaveOf<links2::Table>;
 #[cfg(feature = "fmi-exports")]
 pub(crate) mod exported {
     include!(concat!(env!("OUT_DIR"), "/exported.rs"));
-}
-
-/// The model's parameters from the FMU's parameter values (the fields the
-/// table binds; the rest keep [`Params::DEFAULT`]) and its tail.
-pub fn model_from<T: TailTable>(values: &Values) -> (Params, Vec<Link>) {
-    T::model_from(values)
 }
 
 /// The inputs at the communication point and their rates (the input
@@ -365,6 +358,8 @@ impl Reader<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::Params;
+    use crate::model::physics::tail::Link;
     use crate::table::{MODEL_INFO, Var};
     use fmi_layer::variables::Causality;
 
@@ -663,7 +658,7 @@ mod tests {
         let values = Values::at_start(&MODEL_INFO);
         let p = Params::DEFAULT;
         assert_eq!(
-            model_from::<links2::Table>(&values),
+            links2::Table::model_from(&values),
             (p, Link::two_link_tail(&p).to_vec())
         );
         let (inputs, rates) = inputs_from::<links2::Table>(&values);
