@@ -4,7 +4,9 @@
 //! default communication step), and prints how many derivative evaluations
 //! the measured part computed. `-- SETTLE MEASURED` (seconds) change the
 //! two spans: the evaluations per advance after a long swim show whether
-//! the summed time stays on the internal step's grid.
+//! the summed time stays on the internal step's grid. `-- SETTLE MEASURED
+//! rk4` profiles the reference setting, RK4 at 1 ms (`tolerance` 0),
+//! instead of the defaults.
 //!
 //! Run under callgrind, counting only the measured advances:
 //!
@@ -39,12 +41,19 @@ fn measured(fish: &mut Fish, steps: usize) {
 }
 
 fn main() {
-    let mut args = std::env::args()
-        .skip(1)
-        .map(|a| a.parse::<f64>().expect("seconds"));
-    let settle = args.next().unwrap_or(SETTLE);
-    let span = args.next().unwrap_or(MEASURED);
-    let mut fish = Fish::new(Params::DEFAULT).expect("the default fish builds");
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let seconds = |k: usize, default: f64| {
+        args.get(k)
+            .map_or(default, |a| a.parse::<f64>().expect("seconds"))
+    };
+    let settle = seconds(0, SETTLE);
+    let span = seconds(1, MEASURED);
+    let params = match args.get(2).map(String::as_str) {
+        None => Params::DEFAULT,
+        Some("rk4") => Params::RK4_REFERENCE,
+        Some(other) => panic!("the third argument is `rk4` or nothing, not {other}"),
+    };
+    let mut fish = Fish::new(params).expect("the default fish builds");
     // Settled as an importer steps it, in 10 ms advances (outside
     // `measured`, so that the profile counts only what follows).
     for _ in 0..(settle / STEP).round() as usize {

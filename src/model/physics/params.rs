@@ -153,6 +153,17 @@ impl Params {
     };
 }
 
+impl Params {
+    /// The reference setting: the default fish integrated by fixed-step
+    /// RK4 at 1 ms (`tolerance` 0), whose errors are 10x to 10^6x below the
+    /// accuracy budget (BENCHMARKS.md); results on a fixed grid, the same
+    /// however a master splits its time.
+    pub const RK4_REFERENCE: Params = Params {
+        tolerance: 0.0,
+        ..Params::DEFAULT
+    };
+}
+
 impl Default for Params {
     fn default() -> Self {
         Self::DEFAULT
