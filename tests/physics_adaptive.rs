@@ -27,6 +27,8 @@ const RUN: f64 = 4.0;
 struct Run {
     out: Vec<Outputs>,
     steps: (u64, u64),
+    /// Steps taken again to end on a servo switch (DOPRI5).
+    switches: u64,
     evaluations: u64,
 }
 
@@ -39,6 +41,7 @@ fn run(params: Params, inputs: &Inputs) -> Run {
     Run {
         out,
         steps: f.adaptive_steps(),
+        switches: f.switch_steps(),
         evaluations: f.evaluations() - before,
     }
 }
@@ -154,7 +157,7 @@ fn adaptive_needs_fewer_evaluations_than_rk4_at_rk4s_thrust_error() {
     // and the refresh at the end), 4 000 per second. DOPRI5: exactly 6 per
     // attempted step (the first stage from the memo of the previous
     // refresh, and the refresh from the memo of the last stage, which is
-    // at the end state).
+    // at the end state), steps taken again to end on a switch included.
     //
     // With the data-sheet servo RK4 at 1 ms has a thrust error of 8.2e-5 of
     // the rms (1.3e-6 with the Kp 40 V/rad servo), and DOPRI5 matches it at
@@ -176,7 +179,7 @@ fn adaptive_needs_fewer_evaluations_than_rk4_at_rk4s_thrust_error() {
     let steps = (RUN / COMM).round() as u64;
     assert_eq!(rk4.evaluations, 40 * steps);
     let (accepted, rejected) = dp.steps;
-    assert_eq!(dp.evaluations, 6 * (accepted + rejected));
+    assert_eq!(dp.evaluations, 6 * (accepted + rejected + dp.switches));
     let (rk4_evals, dp_evals) = (rk4.evaluations as f64 / RUN, dp.evaluations as f64 / RUN);
     let (_, _, rk4_err) = errors(&rk4.out, &reference);
     let (_, _, dp_err) = errors(&dp.out, &reference);

@@ -312,6 +312,7 @@ fn mass_matrix_and_rhs<S: Real>(
     // Servos drive the joints; the reflected rotor inertia adds to M. A
     // passive joint's spring and damper act instead.
     let motor = p.servo.constants_at(inputs.servo_voltage);
+    ws.supply = inputs.servo_voltage;
     for i in 0..n {
         if let JointDrive::Passive { stiffness, damping } = body.tail.links[i].drive {
             let torque = lit::<S>(-stiffness) * ws.theta[i] - lit::<S>(damping) * ws.dtheta[i];
@@ -326,6 +327,7 @@ fn mass_matrix_and_rhs<S: Real>(
         ws.mass[(NH + i, NH + i)] += lit::<S>(p.servo.rotor_inertia);
         if !p.ideal_servo {
             let theta_cmd = command.map_or(ws.theta_ref[i], |c| lit(c[i]));
+            ws.theta_cmd[i] = theta_cmd;
             ws.servo[i] = servo_at(
                 &p.servo,
                 &motor,

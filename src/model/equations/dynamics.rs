@@ -17,6 +17,7 @@ use crate::model::io::outputs::Outputs;
 use crate::model::numerics::linalg::solve_spd;
 use crate::model::numerics::real::Real;
 use crate::model::physics::kinematics;
+use crate::model::physics::servo;
 
 /// The ODE right-hand side: the fish's dynamics with its inputs over a step.
 pub(in crate::model) struct Dynamics<'a> {
@@ -92,6 +93,46 @@ impl OdeSystem for Dynamics<'_> {
         self.ws.memo.set(&inputs, y, dy);
         Ok(())
     }
+
+    /// Three per servo-driven joint (none with ideal servos): where the
+    /// position loop's voltage reaches the supply, `u - V` and `u + V`
+    /// ([`servo::loop_voltage`]), and the joint's rate, at the centre of
+    /// the friction's band (where tau_c tanh(dtheta / omega_s) turns within
+    /// a few milliseconds); with a deadband two more, where the error
+    /// reaches its edges, `e - e_d` and `e + e_d`.
+    fn switching_count(&self) -> usize {
+        let p = &self.body.params;
+        if p.ideal_servo {
+            return 0;
+        }
+        servo_switches(&p.servo) * self.body.tail.links.iter().filter(|l| l.is_servo()).count()
+    }
+
+    fn stiffness(&mut self, t: f64, y: &[f64]) -> Result<f64, ModelError> {
+        self.stiffness_at(t, y)
+    }
+
+    fn switching(&self, out: &mut [f64]) {
+        let p = &self.body.params.servo;
+        let ws = &*self.ws;
+        let joints = (0..self.body.tail.len()).filter(|&i| self.body.tail.links[i].is_servo());
+        for (g, i) in out.chunks_mut(servo_switches(p)).zip(joints) {
+            let u = servo::loop_voltage(p, ws.theta_cmd[i], ws.theta[i], ws.dtheta[i]);
+            g[0] = u - ws.supply;
+            g[1] = u + ws.supply;
+            g[2] = ws.dtheta[i];
+            if let [_, _, _, below, above] = g {
+                let e = ws.theta_cmd[i] - ws.theta[i];
+                *below = e - p.deadband;
+                *above = e + p.deadband;
+            }
+        }
+    }
+}
+
+/// The switching functions of one servo-driven joint (`Dynamics::switching`).
+fn servo_switches(p: &servo::ServoParams) -> usize {
+    if p.deadband > 0.0 { 5 } else { 3 }
 }
 
 /// The right-hand side dy = f(y, inputs) at time `t` (which only labels

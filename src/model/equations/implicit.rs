@@ -37,8 +37,122 @@ use super::layout::{Layout, NH};
 use crate::model::integration::integrator::OdeSystem;
 use crate::model::integration::rosenbrock::ColumnJacobian;
 use crate::model::io::error::ModelError;
+use crate::model::io::inputs::Inputs;
 use crate::model::numerics::linalg::{cholesky_in_place, cholesky_solve_in_place};
 use crate::model::physics::tail::JointDrive;
+
+use super::body::Body;
+
+/// The slope d tau / d dtheta of joint `j`'s damping torque at the rate
+/// `dtheta`, with the sign of a damping (>= 0): the servo's smoothed Coulomb
+/// friction (tau_c / omega_s) sech^2(dtheta / omega_s), tau_c at the supply
+/// (the rated one unpowered), or a passive joint's damper; `None` for a
+/// joint with an ideal servo, whose rows do not depend on its state.
+pub(in crate::model) fn damping_slope(
+    body: &Body,
+    inputs: &Inputs,
+    j: usize,
+    dtheta: f64,
+) -> Option<f64> {
+    let p = &body.params;
+    match body.tail.links[j].drive {
+        JointDrive::Passive { damping, .. } => Some(damping),
+        _ if p.ideal_servo => None,
+        _ => {
+            let supply = inputs.servo_voltage;
+            let tau_c = if supply > 0.0 {
+                p.servo.constants_at(supply).friction_torque
+            } else {
+                p.servo.friction_torque
+            };
+            let w = p.servo.friction_smoothing_rate;
+            let th = (dtheta / w).tanh();
+            Some(tau_c / w * (1.0 - th * th))
+        }
+    }
+}
+
+/// The Cholesky factor of the mass matrix M at the workspace's evaluation
+/// (t, y), in `ws.implicit_factor` (`solve_spd` leaves M itself in
+/// `ws.mass` for 7 to 10 generalized speeds; for other sizes M is
+/// assembled again at the same (t, y), which leaves the workspace as the
+/// evaluation left it). The evaluation at (t, y) must be the workspace's
+/// (normally a memo hit).
+fn factor_mass(
+    dynamics: &mut Dynamics<'_>,
+    t: f64,
+    y: &[f64],
+    f: &[f64],
+) -> Result<usize, ModelError> {
+    let n = dynamics.body.tail.len();
+    let dof = NH + n;
+    let inputs = dynamics
+        .inputs
+        .extrapolate(&dynamics.rates, t - dynamics.t0);
+    if !(7..=10).contains(&dof) {
+        assemble(dynamics.body, &inputs, dynamics.command, y, dynamics.ws);
+        eliminate_prescribed(dynamics.body, dof, dynamics.ws);
+        dynamics.ws.memo.set(&inputs, y, f);
+    }
+    let ws = &mut *dynamics.ws;
+    ws.implicit_factor.resize(dof * dof, 0.0);
+    ws.implicit_column.resize(dof, 0.0);
+    ws.implicit_factor.copy_from_slice(ws.mass.as_slice());
+    if !cholesky_in_place(&mut ws.implicit_factor, dof) {
+        return Err(ModelError::SingularMassMatrix { time: t });
+    }
+    Ok(dof)
+}
+
+impl Dynamics<'_> {
+    /// An upper bound of the stiff modes' |lambda| at (t, y) \[1/s\]
+    /// ([`OdeSystem::stiffness`]): the joints' damping slopes through M^-1,
+    /// sum_j (c_j + K_t (K_e + K_d) / R) (M^-1)_jj, c_j the friction's or
+    /// damper's slope ([`damping_slope`]) and K_t (K_e + K_d) / R the
+    /// servo's electrical damping (its back-EMF and the loop's derivative
+    /// gain). These are the stiff part of df/dy (the module doc); with one
+    /// joint in the friction's band its eigenvalue is -c_j (M^-1)_jj
+    /// exactly, with more the sum bounds the largest (the trace of a
+    /// positive semidefinite M^-1 D). 0 when no joint is within the band,
+    /// where the electrical damping alone (about 70 1/s) limits no step of
+    /// 10 ms or less.
+    pub(in crate::model) fn stiffness_at(&mut self, t: f64, y: &[f64]) -> Result<f64, ModelError> {
+        let mut f = std::mem::take(&mut self.ws.stiffness_rate);
+        f.resize(y.len(), 0.0);
+        let bound = self.stiffness_with(t, y, &mut f);
+        self.ws.stiffness_rate = f;
+        bound
+    }
+
+    fn stiffness_with(&mut self, t: f64, y: &[f64], f: &mut [f64]) -> Result<f64, ModelError> {
+        self.derivative(t, y, f)?;
+        let n = self.body.tail.len();
+        let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
+        let p = &self.body.params;
+        let motor = p.servo.constants_at(inputs.servo_voltage.max(0.0));
+        let electrical = if inputs.servo_voltage > 0.0 {
+            motor.torque_constant * (motor.back_emf_constant + p.servo.kd) / motor.resistance
+        } else {
+            0.0
+        };
+        let slope = |d: &Dynamics<'_>, j: usize| damping_slope(d.body, &inputs, j, d.ws.dtheta[j]);
+        if (0..n).all(|j| slope(self, j).is_none_or(|c| c <= electrical)) {
+            return Ok(0.0);
+        }
+        let dof = factor_mass(self, t, y, f)?;
+        let mut bound = 0.0;
+        for j in 0..n {
+            let Some(c) = slope(self, j) else { continue };
+            let ws = &mut *self.ws;
+            let column = &mut ws.implicit_column;
+            column.fill(0.0);
+            column[NH + j] = 1.0;
+            cholesky_solve_in_place(&ws.implicit_factor, dof, column);
+            bound += (c + electrical) * column[NH + j];
+        }
+        Ok(bound)
+    }
+}
 
 impl ColumnJacobian for Dynamics<'_> {
     /// The joints' rates: n columns.
@@ -69,41 +183,15 @@ impl ColumnJacobian for Dynamics<'_> {
         // the integrator has just evaluated f(t, y)).
         self.derivative(t, y, f)?;
         let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
-        if !(7..=10).contains(&dof) {
-            // Outside the sizes of `solve_spd`'s fixed path the solve left
-            // its factor in `ws.mass`: assemble M again at the same (t, y),
-            // which leaves the workspace as the evaluation left it.
-            assemble(self.body, &inputs, self.command, y, self.ws);
-            eliminate_prescribed(self.body, dof, self.ws);
-            self.ws.memo.set(&inputs, y, f);
-        }
+        factor_mass(self, t, y, f)?;
         let ws = &mut *self.ws;
-        ws.implicit_factor.resize(dof * dof, 0.0);
-        ws.implicit_column.resize(dof, 0.0);
-        ws.implicit_factor.copy_from_slice(ws.mass.as_slice());
-        if !cholesky_in_place(&mut ws.implicit_factor, dof) {
-            return Err(ModelError::SingularMassMatrix { time: t });
-        }
         a.fill(0.0);
-        let p = &self.body.params;
         for j in 0..n {
             cols[j] = layout.dtheta() + j;
-            let link = &self.body.tail.links[j];
-            let d_rate = match link.drive {
-                JointDrive::Passive { damping, .. } => -damping,
-                _ if p.ideal_servo => continue,
-                _ => {
-                    let supply = inputs.servo_voltage;
-                    let tau_c = if supply > 0.0 {
-                        p.servo.constants_at(supply).friction_torque
-                    } else {
-                        p.servo.friction_torque
-                    };
-                    let w = p.servo.friction_smoothing_rate;
-                    let th = (ws.dtheta[j] / w).tanh();
-                    -tau_c / w * (1.0 - th * th)
-                }
+            let Some(slope) = damping_slope(self.body, &inputs, j, ws.dtheta[j]) else {
+                continue;
             };
+            let d_rate = -slope;
             // theta_j' = dtheta_j.
             a[j * len + Layout::THETA + j] = 1.0;
             if !d_rate.is_finite() {

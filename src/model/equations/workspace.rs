@@ -46,6 +46,12 @@ pub(in crate::model) struct Workspace<S = f64> {
     pub(in crate::model) ddtheta_ref: Vec<S>,
     pub(in crate::model) theta_ref: Vec<S>,
     pub(in crate::model) servo: Vec<ServoState<S>>,
+    /// What the servos were commanded and supplied at this evaluation: the
+    /// command of each joint (the held one, or the reference) and the
+    /// supply voltage, which the switching functions read
+    /// (`Dynamics::switching`).
+    pub(in crate::model) theta_cmd: Vec<S>,
+    pub(in crate::model) supply: S,
     /// The last successful evaluation, as a pure function of its arguments
     /// (see [`Memo`]).
     pub(in crate::model) memo: Memo,
@@ -62,6 +68,9 @@ pub(in crate::model) struct Workspace<S = f64> {
     /// the linearly implicit integrator's Jacobian (`implicit.rs`).
     pub(in crate::model) implicit_factor: Vec<f64>,
     pub(in crate::model) implicit_column: Vec<f64>,
+    /// Scratch for dy/dt where the stiffness bound makes sure of its
+    /// evaluation (`implicit.rs`).
+    pub(in crate::model) stiffness_rate: Vec<f64>,
 }
 
 /// What `assemble` computes on the way that the outputs report: kept in the
@@ -124,12 +133,15 @@ impl<S: Real> Workspace<S> {
             ddtheta_ref: vec![S::zero(); n],
             theta_ref: vec![S::zero(); n],
             servo: vec![ServoState::default(); n],
+            theta_cmd: vec![S::zero(); n],
+            supply: S::zero(),
             memo: Memo::new(Layout { n }.len()),
             recorded: Recorded::default(),
             evaluations: 0,
             wave_key: None,
             implicit_factor: vec![0.0; dof * dof],
             implicit_column: vec![0.0; dof],
+            stiffness_rate: vec![0.0; Layout { n }.len()],
         }
     }
 }

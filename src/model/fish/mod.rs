@@ -280,6 +280,13 @@ impl Fish {
         (a + a_w + a_8, r + r_w + r_8)
     }
 
+    /// Steps DOPRI5 took again to end on a switch of the servos (where
+    /// their loop saturates or a joint's rate crosses its friction band's
+    /// centre) so far: attempts beyond [`Fish::adaptive_steps`]'s.
+    pub fn switch_steps(&self) -> u64 {
+        self.dopri.switches()
+    }
+
     /// Derivative evaluations computed so far (those the memo answered do
     /// not count), including the output refreshes.
     pub fn evaluations(&self) -> u64 {
@@ -953,12 +960,15 @@ mod tests {
         fish.advance(&inputs, 0.73).unwrap();
         let from_memo = fish.outputs().clone();
         // Computed in that advance: the first stage (new inputs, so not from
-        // the memo of Fish::new's refresh) and 6 per attempted step; the
-        // refresh at its end none.
+        // the memo of Fish::new's refresh) and 6 per attempted step (those
+        // taken again to end on a switch included); the refresh at its end
+        // none.
         let (accepted, rejected) = fish.adaptive_steps();
+        let switches = fish.switch_steps();
+        assert!(switches > 0, "at 2 Hz and 7 V the servos saturate");
         assert_eq!(
             fish.evaluations() - evaluations,
-            1 + 6 * (accepted + rejected)
+            1 + 6 * (accepted + rejected + switches)
         );
         // The refresh was a memo hit: a marker planted in the workspace's
         // recorded forces shows up when the memo answers again...

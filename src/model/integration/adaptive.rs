@@ -56,7 +56,7 @@ use super::integrator::OdeSystem;
 pub use super::step_control::{
     AdaptiveError, AdaptiveIntegrator, LANDING_SNAP, StepProposal, Tolerances,
 };
-use super::step_control::{EmbeddedMethod, StepCounts};
+use super::step_control::{EmbeddedMethod, StepCounts, Switching};
 
 /// Butcher tableau of DOPRI5 (HNW Table II.5.2).
 mod tableau {
@@ -109,6 +109,8 @@ pub struct Dopri5 {
     start: Vec<f64>,
     /// Accepted and rejected steps since creation (for studies and tests).
     counts: StepCounts,
+    /// The system's switching functions at the ends of a step.
+    switching: Switching,
 }
 
 impl Dopri5 {
@@ -119,6 +121,7 @@ impl Dopri5 {
             tmp: vec![0.0; n],
             start: vec![0.0; n],
             counts: StepCounts::default(),
+            switching: Switching::default(),
         }
     }
 
@@ -131,6 +134,12 @@ impl Dopri5 {
     pub fn counts(&self) -> (u64, u64) {
         (self.counts.accepted, self.counts.rejected)
     }
+
+    /// Steps taken again to end on a switch of the system so far
+    /// ([`StepCounts::switches`]).
+    pub fn switches(&self) -> u64 {
+        self.counts.switches
+    }
 }
 
 /// DOPRI5 under the shared step control: k_1 = f(t, y) once per call, then
@@ -138,6 +147,11 @@ impl Dopri5 {
 impl<S: OdeSystem> EmbeddedMethod<S> for Dopri5 {
     /// The error estimate is O(h^5).
     const EXPONENT: f64 = -0.2;
+
+    /// R(-2) = 1 - 2 + 2 - 4/3 + 2/3 - 4/15 + 8/75 = 0.17 (R(z) = sum_k
+    /// z^k / k! to k = 5, plus z^6 / 600: HNW sec. IV.2); the real
+    /// stability interval ends at about -3.3.
+    const STABLE_STEP: f64 = 2.0;
 
     fn begin(&mut self, sys: &mut S, t: f64, y: &[f64]) -> Result<(), AdaptiveError<S::Error>> {
         sys.derivative(t, y, &mut self.k[0])
@@ -213,6 +227,12 @@ impl<S: OdeSystem> EmbeddedMethod<S> for Dopri5 {
         if self.dim() != n {
             *self = Self::new(n);
         }
+    }
+
+    /// The last stage of an attempt is f(t_next, y_next): the step control
+    /// reads the switching functions there.
+    fn switching_mut(&mut self) -> Option<&mut Switching> {
+        Some(&mut self.switching)
     }
 }
 

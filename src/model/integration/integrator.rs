@@ -31,6 +31,27 @@ pub trait OdeSystem {
     type Error;
     /// Writes f(t, y) into `dy` (same length as `y`).
     fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error>;
+
+    /// How many switching functions [`OdeSystem::switching`] writes (none
+    /// by default).
+    fn switching_count(&self) -> usize {
+        0
+    }
+
+    /// Writes the switching functions at the (t, y) of the last call of
+    /// [`OdeSystem::derivative`] into `out` (of [`OdeSystem::switching_count`]
+    /// values): functions continuous in t along a solution whose sign changes
+    /// mark where f has a kink (a saturation, a dead zone's edge), so that an
+    /// integrator may end a step there instead of stepping across it.
+    fn switching(&self, _out: &mut [f64]) {}
+
+    /// An upper bound of |lambda| of the system's fastest decaying mode at
+    /// (t, y) \[1/s\] (0, the default: none known), by which an explicit
+    /// integrator keeps its steps within its stability region. Errors as
+    /// for [`OdeSystem::derivative`] at (t, y).
+    fn stiffness(&mut self, _t: f64, _y: &[f64]) -> Result<f64, Self::Error> {
+        Ok(0.0)
+    }
 }
 
 /// Relative tolerance (in units of the grid spacing dt) within which a time

@@ -22,6 +22,35 @@
 //! [`LANDING_SNAP`] of it is stretched onto
 //! it. At most `max_steps` steps are attempted.
 //!
+//! # Switches
+//!
+//! Where the system's right-hand side has a kink (the servos' voltage
+//! saturation), a step across it loses the method's order: its local error
+//! is O(h^2) times the jump in f's slope, whatever the method, and the
+//! embedded estimate does not see all of it. A system may name its kinks by
+//! switching functions ([`OdeSystem::switching`]), and a method whose
+//! attempt ends with an evaluation at (t_next, y_next) (DOPRI5, first same
+//! as last) reads them at both ends of each step it would accept. When one
+//! changed sign, the step is taken again, from the same start, to end at
+//! the instant theta h that linear interpolation between the two values
+//! puts the switch at (unless theta is within [`SWITCH_SNAP`] of either
+//! end), and the next step starts there, on the kink's other side, with the
+//! size of the step across it, or more if the controller asks for more.
+//! One extra attempt per switch buys the order back: the kink then lies
+//! within the interpolation's error of a step boundary instead of inside a
+//! step.
+//!
+//! # Stiffness
+//!
+//! An explicit method damps a decaying mode exp(lambda t) only while
+//! h |lambda| stays well inside its stability region; beyond it the
+//! embedded error estimate holds the step near the boundary, where the
+//! mode is neither damped nor accurate. A system that knows a bound of its
+//! stiff modes' |lambda| at the step's start ([`OdeSystem::stiffness`]: the
+//! fish's servo friction in its band) gets every step capped at
+//! the method's `EmbeddedMethod::STABLE_STEP` / |lambda| (DOPRI5: 2, where its
+//! stability function is 0.17); where the bound is 0 nothing is capped.
+//!
 //! # The step carried between calls
 //!
 //! The first step of a call is the caller's [`StepProposal`], the step the
@@ -109,6 +138,50 @@ pub struct StepCounts {
     pub accepted: u64,
     /// Steps rejected.
     pub rejected: u64,
+    /// Accepted steps that crossed a switch of the system and were taken
+    /// again to end on it (module documentation, "Switches").
+    pub switches: u64,
+}
+
+/// A switch whose estimated instant lies within this fraction of the step
+/// from either end is stepped across: the step already ends (nearly) on
+/// it, and a sliver step would cost more than it saves.
+pub const SWITCH_SNAP: f64 = 0.01;
+
+/// The system's switching functions at the start and the end of a step,
+/// for a method whose attempt ends with an evaluation at its end (module
+/// documentation, "Switches").
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Switching {
+    start: Vec<f64>,
+    end: Vec<f64>,
+}
+
+impl Switching {
+    /// Reads the system's switching functions at its last evaluation into
+    /// `start` (`at_end` false) or `end`.
+    fn read<S: OdeSystem>(&mut self, sys: &S, at_end: bool) {
+        let v = if at_end {
+            &mut self.end
+        } else {
+            &mut self.start
+        };
+        v.resize(sys.switching_count(), 0.0);
+        sys.switching(v);
+    }
+
+    /// The fraction theta of the step at which the first switching
+    /// function changes sign, by linear interpolation between its values
+    /// at the start and the end (`g0 / (g0 - g1)`), if any does.
+    fn first_crossing(&self) -> Option<f64> {
+        self.start
+            .iter()
+            .zip(&self.end)
+            .filter(|&(&g0, &g1)| (g0 > 0.0) != (g1 > 0.0) && g0 != g1)
+            .map(|(&g0, &g1)| g0 / (g0 - g1))
+            .filter(|theta| theta.is_finite())
+            .reduce(f64::min)
+    }
 }
 
 /// What a method with an embedded error estimate gives [`drive`].
@@ -145,6 +218,21 @@ pub(in crate::model) trait EmbeddedMethod<S: OdeSystem> {
     /// Sizes the method's scratch for states of length `n` of `sys` (a
     /// no-op when it already is).
     fn size_for(&mut self, sys: &S, n: usize);
+
+    /// The h |lambda| on the negative real axis up to which the method's
+    /// steps damp a decaying mode (its stability function |R(-x)| well
+    /// below 1): the step control keeps h |lambda| at most this for the
+    /// system's [`OdeSystem::stiffness`] (module documentation,
+    /// "Stiffness"). Infinite, the default, for a method stable there at
+    /// any step.
+    const STABLE_STEP: f64 = f64::INFINITY;
+
+    /// The switching functions' scratch, for a method whose attempt ends
+    /// with an evaluation at its end, (t_next, y_next); `None` (the default)
+    /// for the others, which step across switches.
+    fn switching_mut(&mut self) -> Option<&mut Switching> {
+        None
+    }
 }
 
 /// The calls of an adaptive integrator, the same for every method under
@@ -213,6 +301,24 @@ impl<S: OdeSystem, M: EmbeddedMethod<S>> AdaptiveIntegrator<S> for M {
     }
 }
 
+/// The largest step at (t, y) that keeps `M`'s steps within their damping
+/// range for the system's stiffness (infinite when either is unbounded).
+fn stable_step<S: OdeSystem, M: EmbeddedMethod<S>>(
+    sys: &mut S,
+    t: f64,
+    y: &[f64],
+) -> Result<f64, AdaptiveError<S::Error>> {
+    if M::STABLE_STEP.is_infinite() {
+        return Ok(f64::INFINITY);
+    }
+    let stiffness = sys.stiffness(t, y).map_err(AdaptiveError::System)?;
+    Ok(if stiffness > 0.0 {
+        M::STABLE_STEP / stiffness
+    } else {
+        f64::INFINITY
+    })
+}
+
 /// Integrates from `t` to exactly `t_end` with `method`'s steps under the
 /// control of the module documentation, updating `y`; starts from
 /// `proposal` and, on success only, writes the proposal for the next call
@@ -237,9 +343,17 @@ fn drive<S: OdeSystem, M: EmbeddedMethod<S>>(
     let mut h = first_step(*proposal, h_max);
     let mut t_cur = t;
     method.begin(sys, t_cur, y)?;
+    let switches = sys.switching_count() > 0;
+    if switches && let Some(sw) = method.switching_mut() {
+        sw.read(sys, false);
+    }
+    let mut h_stable = stable_step::<S, M>(sys, t_cur, y)?;
     let mut just_rejected = false;
+    // The step across a switch, while the step that ends on it is attempted.
+    let mut across: Option<f64> = None;
     for _ in 0..tol.max_steps {
         let remaining = t_end - t_cur;
+        h = h.min(h_stable);
         // The last step lands on t_end exactly; one that would stop just
         // short of it is stretched onto it.
         let last = h * (1.0 + LANDING_SNAP) >= remaining;
@@ -254,9 +368,33 @@ fn drive<S: OdeSystem, M: EmbeddedMethod<S>>(
         // inf / inf) is a failed step like an infinite one.
         let err = if err.is_nan() { f64::INFINITY } else { err };
         if err <= 1.0 {
+            if switches
+                && across.is_none()
+                && let Some(sw) = method.switching_mut()
+            {
+                sw.read(sys, true);
+                if let Some(theta) = sw.first_crossing()
+                    && theta > SWITCH_SNAP
+                    && theta < 1.0 - SWITCH_SNAP
+                {
+                    // Take the step again to end on the switch.
+                    method.counts_mut().switches += 1;
+                    across = Some(h_try);
+                    h = h_try * theta;
+                    continue;
+                }
+            }
             method.counts_mut().accepted += 1;
             method.accept(y);
             t_cur = t_next;
+            if switches && let Some(sw) = method.switching_mut() {
+                // The end of this step is the start of the next.
+                if across.is_some() {
+                    sw.read(sys, true);
+                }
+                std::mem::swap(&mut sw.start, &mut sw.end);
+            }
+            h_stable = stable_step::<S, M>(sys, t_cur, y)?;
             let fac = if err == 0.0 {
                 FAC_MAX
             } else {
@@ -272,7 +410,12 @@ fn drive<S: OdeSystem, M: EmbeddedMethod<S>>(
                 *proposal = Some(if h_try < h { h } else { next });
                 return Ok(());
             }
-            h = next;
+            // After the step that ended on a switch, the step across it,
+            // which was accurate enough, if the controller asks for less.
+            h = match across.take() {
+                Some(h_across) => next.max(h_across).min(h_max),
+                None => next,
+            };
         } else {
             method.counts_mut().rejected += 1;
             just_rejected = true;
@@ -288,4 +431,115 @@ fn drive<S: OdeSystem, M: EmbeddedMethod<S>>(
         t: t_cur,
         attempts: tol.max_steps,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::integration::adaptive::Dopri5;
+    use std::convert::Infallible;
+
+    /// y' = max(0, t - T): a kink in f at T. Exact: y(t) = max(0, t - T)^2 / 2.
+    /// With `switching`, it names the kink by g = t - T.
+    struct Kink {
+        at: f64,
+        switching: bool,
+        last_t: f64,
+    }
+
+    impl OdeSystem for Kink {
+        type Error = Infallible;
+        fn derivative(&mut self, t: f64, _y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
+            self.last_t = t;
+            dy[0] = (t - self.at).max(0.0);
+            Ok(())
+        }
+        fn switching_count(&self) -> usize {
+            usize::from(self.switching)
+        }
+        fn switching(&self, out: &mut [f64]) {
+            out[0] = self.last_t - self.at;
+        }
+    }
+
+    /// y' = -k (y - cos t): its decaying mode is -k, which it reports.
+    struct Stiff {
+        k: f64,
+        report: bool,
+    }
+
+    impl OdeSystem for Stiff {
+        type Error = Infallible;
+        fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Infallible> {
+            dy[0] = -self.k * (y[0] - t.cos());
+            Ok(())
+        }
+        fn stiffness(&mut self, _t: f64, _y: &[f64]) -> Result<f64, Infallible> {
+            Ok(if self.report { self.k } else { 0.0 })
+        }
+    }
+
+    fn tol(rtol: f64, h_max: f64) -> Tolerances {
+        Tolerances {
+            rtol,
+            atol: rtol,
+            h_max,
+            max_steps: 100_000,
+        }
+    }
+
+    #[test]
+    fn a_step_across_a_named_kink_is_taken_again_to_end_on_it() {
+        // The kink at 0.3337 lies inside the 0.1 steps a loose tolerance
+        // takes. Across it DOPRI5's local error is O(h^2) times the jump in
+        // f's slope (1): with the kink named, the step ends on it (the
+        // linear interpolation of g = t - T is exact here) and every
+        // later step integrates a polynomial of degree 1, which DOPRI5 does
+        // exactly, so the result is exact to rounding.
+        let exact = |t: f64, at: f64| 0.5 * (t - at).max(0.0).powi(2);
+        let at = 0.3337;
+        let run = |switching| {
+            let mut sys = Kink {
+                at,
+                switching,
+                last_t: 0.0,
+            };
+            let mut dp = Dopri5::new(1);
+            let mut y = [0.0];
+            dp.advance(&mut sys, &tol(1e-3, 0.1), 0.0, &mut y, 1.0)
+                .unwrap();
+            (y[0], dp.switches())
+        };
+        let (crossed, none) = run(false);
+        let (landed, switches) = run(true);
+        assert_eq!(none, 0);
+        assert_eq!(switches, 1, "one kink, one step taken again");
+        let e = exact(1.0, at);
+        assert!((landed - e).abs() <= 1e-15, "{landed} vs {e}");
+        assert!(
+            (crossed - e).abs() > 1e3 * (landed - e).abs(),
+            "{crossed} vs {e}"
+        );
+    }
+
+    #[test]
+    fn a_reported_stiffness_caps_the_step_at_the_methods_damping_range() {
+        // k = 1000: DOPRI5's steps are capped at STABLE_STEP / k = 2 ms, so
+        // 0.2 s takes at least 100 steps, none rejected for instability;
+        // unreported, the loose tolerance lets the controller probe the
+        // stability limit (3.3 ms), where steps are rejected.
+        let run = |report| {
+            let mut sys = Stiff { k: 1000.0, report };
+            let mut dp = Dopri5::new(1);
+            let mut y = [1.0];
+            dp.advance(&mut sys, &tol(1e-2, 0.05), 0.0, &mut y, 0.2)
+                .unwrap();
+            dp.counts()
+        };
+        let (accepted, rejected) = run(true);
+        assert!(accepted >= 100, "{accepted}");
+        assert_eq!(rejected, 0);
+        let (_, rejected_unreported) = run(false);
+        assert!(rejected_unreported > 0, "{rejected_unreported}");
+    }
 }

@@ -364,6 +364,15 @@ pub fn servo<S: Real>(
     servo_at(p, &p.constants_at(supply), supply, theta_ref, theta, dtheta)
 }
 
+/// The position loop's voltage before the supply saturates it,
+/// `Kp dz(theta_cmd - theta, e_d) - Kd dtheta` \[V\] (module doc): where it
+/// crosses +-V_supply, and where the error crosses +-e_d, the servo's
+/// torque has a kink.
+pub fn loop_voltage<S: Real>(p: &ServoParams, theta_cmd: S, theta: S, dtheta: S) -> S {
+    let error = dead_zone(theta_cmd - theta, p.deadband);
+    lit::<S>(p.kp) * error - lit::<S>(p.kd) * dtheta
+}
+
 /// [`servo`] with the motor constants `k` at `supply` given
 /// (`p.constants_at(supply)`): the servos of one evaluation share the
 /// supply, so their constants are computed once for all joints.
@@ -389,8 +398,7 @@ pub fn servo_at<S: Real>(
         };
     }
     let tau_f = coulomb(k.friction_torque, p.friction_smoothing_rate, dtheta);
-    let error = dead_zone(theta_ref - theta, p.deadband);
-    let voltage = saturate(lit::<S>(p.kp) * error - lit::<S>(p.kd) * dtheta, supply);
+    let voltage = saturate(loop_voltage(p, theta_ref, theta, dtheta), supply);
     let current = (voltage - k.back_emf_constant * dtheta) / k.resistance;
     let torque = k.torque_constant * current - tau_f;
     ServoState {
