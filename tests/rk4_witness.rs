@@ -106,6 +106,7 @@ fn the_reference_setting_is_the_evaluation_before_its_reformulation() {
         })
         .collect();
     assert_eq!(expected.len(), rows.len());
+    let mut worst: f64 = 0.0;
     for (name, ..) in RUNS {
         let mine: Vec<usize> = (0..rows.len()).filter(|&i| rows[i].0 == *name).collect();
         for c in 0..outs.len() {
@@ -116,6 +117,7 @@ fn the_reference_setting_is_the_evaluation_before_its_reformulation() {
                 .max(1e-300);
             for &i in &mine {
                 let (got, want) = (rows[i].2[c], expected[i][c]);
+                worst = worst.max((got - want).abs() / scale);
                 assert!(
                     (got - want).abs() <= 1e-9 * scale,
                     "{name}: {} at t = {} s is {got:e}, the witness {want:e} (scale {scale:e})",
@@ -125,4 +127,5 @@ fn the_reference_setting_is_the_evaluation_before_its_reformulation() {
             }
         }
     }
+    eprintln!("largest difference from the witness: {worst:.1e} of the output's scale");
 }

@@ -74,7 +74,9 @@ fn joint_angles<S: Real>(body: &Body, inputs: &Inputs<S>, y: &[S], ws: &mut Work
     let n = body.tail.len();
     let layout = Layout { n };
     let phase = y[layout.phase()];
-    joint_references(body, inputs, phase, ws);
+    // The references' rates drive only the joints of ideal servos (a
+    // servo's loop reads the measured rate, a passive joint none).
+    joint_references(body, inputs, phase, body.params.ideal_servo, ws);
     for i in 0..n {
         if body.params.ideal_servo && body.tail.links[i].is_servo() {
             ws.theta[i] = ws.theta_ref[i];

@@ -61,10 +61,19 @@ impl<'a> Dynamics<'a> {
 }
 
 impl Dynamics<'_> {
+    /// Whether the wave's amplitude and wavelength hold still over this
+    /// dynamics' evaluations (their input rates are zero), so that the
+    /// joint references may come from the wave's series
+    /// (`references.rs`).
+    pub(in crate::model) fn wave_holds(&self) -> bool {
+        self.rates.amplitude_scale == 0.0 && self.rates.wavelength == 0.0
+    }
+
     /// Builds M and rhs at (t, y) ([`assemble`]) with the inputs at t.
     /// Returns the inputs used.
     pub(in crate::model) fn assemble(&mut self, t: f64, y: &[f64]) -> Result<Inputs, ModelError> {
         let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
+        self.ws.wave_holds = self.wave_holds();
         assemble(self.body, &inputs, self.command, y, self.ws);
         Ok(inputs)
     }
@@ -88,6 +97,7 @@ impl OdeSystem for Dynamics<'_> {
             return Ok(());
         }
         self.ws.evaluations += 1;
+        self.ws.wave_holds = self.wave_holds();
         let record = self.record.as_deref_mut();
         evaluate(self.body, &inputs, self.command, t, y, dy, self.ws, record)?;
         self.ws.memo.set(&inputs, y, dy);

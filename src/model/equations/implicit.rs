@@ -90,6 +90,7 @@ fn factor_mass(
         .inputs
         .extrapolate(&dynamics.rates, t - dynamics.t0);
     if !(7..=10).contains(&dof) {
+        dynamics.ws.wave_holds = dynamics.wave_holds();
         assemble(dynamics.body, &inputs, dynamics.command, y, dynamics.ws);
         eliminate_prescribed(dynamics.body, dof, dynamics.ws);
         dynamics.ws.memo.set(&inputs, y, f);

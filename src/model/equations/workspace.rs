@@ -7,7 +7,7 @@ use super::memo::Memo;
 use crate::model::numerics::real::Real;
 use crate::model::physics::kinematics;
 use crate::model::physics::servo::ServoState;
-use crate::model::physics::wave::JointReference;
+use crate::model::physics::wave::{JointReference, ReferenceSeries};
 
 /// Per-link kinematic quantities of one evaluation (head frame).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -61,9 +61,24 @@ pub(in crate::model) struct Workspace<S = f64> {
     /// Derivative evaluations computed in full (not answered by the memo),
     /// for tests and studies of the integrators' cost.
     pub(in crate::model) evaluations: u64,
-    /// The last wave fit: phase phi and wave (c1, c2, A, k), bit patterns,
-    /// whose references are in `wave_refs`.
-    pub(in crate::model) wave_key: Option<[u64; 5]>,
+    /// The last references computed: phase phi, wave (c1, c2, A, k), bit
+    /// patterns, and whether from the series (1) or the fit (0), whose
+    /// references are in `wave_refs`.
+    pub(in crate::model) wave_key: Option<[u64; 6]>,
+    /// The joint references' Fourier series of the wave (c1, c2, A, k) in
+    /// `series_key` (bit patterns), when it has one
+    /// (`ReferenceSeries::refit`): the references of `f64` evaluations
+    /// whose wave holds still over the advance (`wave_holds`).
+    pub(in crate::model) series: ReferenceSeries,
+    pub(in crate::model) series_key: Option<[u64; 4]>,
+    pub(in crate::model) series_valid: bool,
+    pub(in crate::model) series_refs: Vec<JointReference<f64>>,
+    /// Whether the wave's amplitude and wavelength hold still over the
+    /// evaluations to come (their input rates are zero): set by the caller
+    /// of each evaluation; only then are the references taken from the
+    /// series (where they vary, each stage's wave would need a series of
+    /// its own).
+    pub(in crate::model) wave_holds: bool,
     /// The Cholesky factor of M (d x d) and one column of M^-1, scratch of
     /// the linearly implicit integrator's Jacobian (`implicit.rs`).
     pub(in crate::model) implicit_factor: Vec<f64>,
@@ -139,6 +154,11 @@ impl<S: Real> Workspace<S> {
             recorded: Recorded::default(),
             evaluations: 0,
             wave_key: None,
+            series: ReferenceSeries::default(),
+            series_key: None,
+            series_valid: false,
+            series_refs: vec![JointReference::default(); n],
+            wave_holds: false,
             implicit_factor: vec![0.0; dof * dof],
             implicit_column: vec![0.0; dof],
             stiffness_rate: vec![0.0; Layout { n }.len()],

@@ -259,7 +259,9 @@ impl Fish {
     fn references_now(&mut self, inputs: &Inputs) {
         let phase = self.state[self.layout().phase()];
         self.ws.memo.invalidate();
-        joint_references(&self.body, inputs, phase, &mut self.ws);
+        // The inputs held, as in an output refresh.
+        self.ws.wave_holds = true;
+        joint_references(&self.body, inputs, phase, true, &mut self.ws);
     }
 
     /// Samples the held command at time `t` (the state's phase and the

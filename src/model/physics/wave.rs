@@ -418,6 +418,158 @@ pub fn fit_points<S: Real>(wave: &BodyWave<S>, lengths: &[f64], phi: S, out: &mu
     }
 }
 
+/// The joint references of one wave and tail as Fourier series in the
+/// phase: the fit ([`fit_joints`]) is periodic in phi with period 2 pi and
+/// odd under phi -> phi + pi (the wave mirrored, h -> -h, mirrors the fitted
+/// chain), so each joint's angle is a series of odd harmonics only,
+///
+/// ```text
+/// theta_j(phi) = sum over odd k of a_jk cos(k phi) + b_jk sin(k phi),
+/// ```
+///
+/// whose coefficients fall by about 10x from one odd harmonic to the next
+/// at the defaults (0.46 rad, 1.4e-2, 1.2e-3, ... for joint 2). The series
+/// is sampled from the fit at M equally spaced phases (M / 2 fits: the other
+/// half by the symmetry) and kept to the harmonics below M / 2, with M
+/// doubled from 64 up to 512 until the two highest kept harmonics are below
+/// [`ReferenceSeries::TAIL`]; the derivatives in phi are the series'
+/// own, term by term. A reformulation of the fit, not an approximation of
+/// it: the sum differs from the fit at rounding level (the truncation
+/// below 1e-14 rad), and costs one sine and cosine for all joints instead
+/// of a Newton iteration, an atan2 and a sine and cosine per joint.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ReferenceSeries {
+    /// The odd harmonics sampled: 1, 3, ..., 2 `terms` - 1 (0: no series).
+    terms: usize,
+    /// Per joint, the odd harmonics kept: those up to the last above
+    /// [`ReferenceSeries::NEGLIGIBLE`].
+    kept: Vec<usize>,
+    /// The number of joints.
+    joints: usize,
+    /// a_jk and b_jk, joint-major: joint j's harmonic 2i + 1 at j terms + i.
+    a: Vec<f64>,
+    b: Vec<f64>,
+    /// Scratch of an evaluation: cos and sin of the odd multiples of phi.
+    cos: Vec<f64>,
+    sin: Vec<f64>,
+    /// Scratch of a refit: the sampled angles and one fit's references.
+    angles: Vec<f64>,
+    refs: Vec<JointReference<f64>>,
+}
+
+impl ReferenceSeries {
+    /// The largest magnitude the two highest harmonics sampled may have
+    /// \[rad\]: below it the sampled series is the fit to rounding.
+    pub const TAIL: f64 = 1e-14;
+
+    /// Harmonics after a joint's last one above this \[rad\] are dropped
+    /// from its sum: together they are below 1e-14 rad.
+    pub const NEGLIGIBLE: f64 = 1e-16;
+
+    /// Refits the series to the references of the chain of `lengths` on
+    /// `wave` and returns whether it has one: not where the fit has none (a
+    /// broken chain, a value that is not finite, or harmonics that do not
+    /// fall below [`ReferenceSeries::TAIL`] within 255). Its buffers keep
+    /// their capacity, so a refit of the same size allocates nothing.
+    pub fn refit(&mut self, wave: &BodyWave<f64>, lengths: &[f64]) -> bool {
+        let n = lengths.len();
+        self.joints = n;
+        self.terms = 0;
+        self.refs.resize(n, JointReference::default());
+        for samples in [64usize, 128, 256, 512] {
+            let half = samples / 2;
+            // angles[m n + j]: joint j at phi_m = 2 pi m / samples, m < half.
+            self.angles.resize(half * n, 0.0);
+            for m in 0..half {
+                let phi = std::f64::consts::TAU * m as f64 / samples as f64;
+                fit_joints(wave, lengths, phi, &mut self.refs);
+                for (j, r) in self.refs.iter().enumerate() {
+                    if !r.angle.is_finite() {
+                        return false;
+                    }
+                    self.angles[m * n + j] = r.angle;
+                }
+            }
+            let terms = half / 2;
+            self.a.resize(n * terms, 0.0);
+            self.b.resize(n * terms, 0.0);
+            // Odd k: the half period's sum is half of the whole one's.
+            let scale = 4.0 / samples as f64;
+            for j in 0..n {
+                for i in 0..terms {
+                    let k = (2 * i + 1) as f64;
+                    let (mut a, mut b) = (0.0, 0.0);
+                    for m in 0..half {
+                        let phi = std::f64::consts::TAU * m as f64 / samples as f64;
+                        let (s, c) = (k * phi).sin_cos();
+                        a += self.angles[m * n + j] * c;
+                        b += self.angles[m * n + j] * s;
+                    }
+                    self.a[j * terms + i] = scale * a;
+                    self.b[j * terms + i] = scale * b;
+                }
+            }
+            let magnitude = |k: usize| self.a[k].abs() + self.b[k].abs();
+            let tail = (0..n)
+                .flat_map(|j| j * terms + terms - 2..(j + 1) * terms)
+                .map(magnitude)
+                .fold(0.0, f64::max);
+            if tail <= Self::TAIL {
+                self.terms = terms;
+                self.kept.resize(n, 0);
+                for j in 0..n {
+                    self.kept[j] = (0..terms)
+                        .rposition(|i| magnitude(j * terms + i) > Self::NEGLIGIBLE)
+                        .map_or(0, |i| i + 1);
+                }
+                return true;
+            }
+        }
+        false
+    }
+
+    /// The references at phase `phi`, one per joint, into `out`, from the
+    /// series of the last successful [`ReferenceSeries::refit`]: the angles,
+    /// and with `rates` their first and second derivatives in phi too (else
+    /// those are 0).
+    pub fn at(&mut self, phi: f64, rates: bool, out: &mut [JointReference<f64>]) {
+        let most = self.kept.iter().copied().max().unwrap_or(0);
+        // cos and sin of the odd multiples of phi, stepped by e^{i 2 phi}.
+        let (s1, c1) = phi.sin_cos();
+        let (s2, c2) = (2.0 * s1 * c1, c1 * c1 - s1 * s1);
+        self.cos.resize(most, 0.0);
+        self.sin.resize(most, 0.0);
+        let (mut s, mut c) = (s1, c1);
+        for (ci, si) in self.cos.iter_mut().zip(self.sin.iter_mut()) {
+            (*ci, *si) = (c, s);
+            (s, c) = (s * c2 + c * s2, c * c2 - s * s2);
+        }
+        for (j, r) in out.iter_mut().enumerate().take(self.joints) {
+            let kept = self.kept[j];
+            let a = &self.a[j * self.terms..j * self.terms + kept];
+            let b = &self.b[j * self.terms..j * self.terms + kept];
+            let (cos, sin) = (&self.cos[..kept], &self.sin[..kept]);
+            let mut angle = 0.0;
+            for i in 0..kept {
+                angle += a[i] * cos[i] + b[i] * sin[i];
+            }
+            let (mut d, mut dd) = (0.0, 0.0);
+            if rates {
+                for i in 0..kept {
+                    let k = (2 * i + 1) as f64;
+                    d += k * (b[i] * cos[i] - a[i] * sin[i]);
+                    dd -= k * k * (a[i] * cos[i] + b[i] * sin[i]);
+                }
+            }
+            *r = JointReference {
+                angle,
+                d_angle: d,
+                dd_angle: dd,
+            };
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -658,5 +810,67 @@ mod tests {
         let mut out = [JointReference::default(); 2];
         fit_joints(&w, &TWO_LINKS, f64::NAN, &mut out);
         assert!(out[1].angle.is_nan());
+    }
+
+    #[test]
+    fn the_reference_series_is_the_fit_to_rounding() {
+        // The series' sum against the fit at phases off its samples: the
+        // angle within 1e-13 rad (its truncation is below 1e-14, the rest is
+        // the rounding of the sums), the phase derivatives, whose terms grow
+        // as k and k^2, within 1e-11 and 1e-9 (at 2.8 Hz, omega^2 = 310
+        // 1/s^2, 3e-7 rad/s^2 of ideal-servo accelerations of about 100).
+        let cases = [
+            (paper_wave(1.0), vec![0.15, 0.15]),
+            (paper_wave(2.5), vec![0.15, 0.15]),
+            (paper_wave(1.0), vec![0.1; 3]),
+            (
+                BodyWave {
+                    wavenumber: TAU / 0.3,
+                    ..paper_wave(1.0)
+                },
+                vec![0.15, 0.15],
+            ),
+        ];
+        for (wave, lengths) in cases {
+            let mut series = ReferenceSeries::default();
+            assert!(series.refit(&wave, &lengths), "{wave:?}");
+            let n = lengths.len();
+            let (mut fit, mut sum) = (
+                vec![JointReference::default(); n],
+                vec![JointReference::default(); n],
+            );
+            for m in 0..37 {
+                let phi = 0.1 + m as f64 * TAU / 37.0;
+                fit_joints(&wave, &lengths, phi, &mut fit);
+                series.at(phi, true, &mut sum);
+                for (f, s) in fit.iter().zip(&sum) {
+                    assert!(
+                        (f.angle - s.angle).abs() <= 1e-13,
+                        "{wave:?} {phi}: {f:?} {s:?}"
+                    );
+                    assert!(
+                        (f.d_angle - s.d_angle).abs() <= 1e-11,
+                        "{wave:?} {phi}: {f:?} {s:?}"
+                    );
+                    assert!(
+                        (f.dd_angle - s.dd_angle).abs() <= 1e-9,
+                        "{wave:?} {phi}: {f:?} {s:?}"
+                    );
+                }
+                // Without rates: the same angles, and no rates.
+                let angles: Vec<f64> = sum.iter().map(|s| s.angle).collect();
+                series.at(phi, false, &mut sum);
+                for (s, a) in sum.iter().zip(&angles) {
+                    assert_eq!((s.angle, s.d_angle, s.dd_angle), (*a, 0.0, 0.0));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_broken_chain_has_no_series() {
+        let mut series = ReferenceSeries::default();
+        assert!(!series.refit(&paper_wave(1.0), &[0.15, -0.1]));
+        assert!(!series.refit(&paper_wave(f64::NAN), &[0.15, 0.15]));
     }
 }
