@@ -204,9 +204,7 @@ fn tip_to_base<S: Real>(
         let rod = body.tail.rods[i];
         let mass = lit::<S>(link.mass);
         let cvec = k.e * lit::<S>(rod.half_length);
-        let i_rod = (Matrix3::identity() - k.e * k.e.transpose()) * lit::<S>(rod.inertia);
-        let sc = kinematics::smtrx(&cvec);
-        let i_p = i_rod - sc * sc * mass;
+        let i_p = rod_inertia_about(mass, lit(rod.inertia), &k.e, &cvec);
         let f_rigid =
             (a_bias + alpha_bias.cross(&cvec) + omega_i.cross(&omega_i.cross(&cvec))) * mass;
         let t_rigid =
@@ -236,19 +234,8 @@ fn tip_to_base<S: Real>(
         // [mu0 n n^T, mu1 n z^T; mu1 z n^T, mu2 z z^T] about p is
         // mu0 a a^T + mu1 (a b^T + b a^T) + mu2 b b^T with a = [n; 0],
         // b = [0; z]; X^T maps a to [n; p x n] and b to itself.
-        lambda_c += head::rigid_body_mass(mass, &(k.p + cvec), &i_rod);
-        let pxn = k.p.cross(&nn);
-        let a = [nn.x, nn.y, nn.z, pxn.x, pxn.y, pxn.z];
-        for c in 0..6 {
-            for r in 0..6 {
-                lambda_c[(r, c)] += lit::<S>(am.mu0) * a[r] * a[c];
-            }
-        }
-        for r in 0..6 {
-            lambda_c[(r, 5)] += lit::<S>(am.mu1) * a[r];
-            lambda_c[(5, r)] += lit::<S>(am.mu1) * a[r];
-        }
-        lambda_c[(5, 5)] += lit::<S>(am.mu2);
+        add_planar_rod_mass(&mut lambda_c, mass, lit(rod.inertia), &k.e, &(k.p + cvec));
+        add_planar_added_mass(&mut lambda_c, &am, &k.p, &nn);
 
         // Link i's applied minus bias wrench, moment moved from p to O:
         // X^T [f; m] = [f; m + p x f].
@@ -271,6 +258,91 @@ fn tip_to_base<S: Real>(
         inertia: lambda_c,
         wrench: wrench_c,
     }
+}
+
+/// The inertia matrix I_rod - m S(c)^2 of a uniform rod about its joint
+/// (the parallel-axis theorem, Fossen 2021, eq. 3.37), the rod in the head's
+/// x-y plane: direction `e` and centre `c` = (L/2) e with zero z components,
+/// `inertia` = m L^2 / 12 its inertia about a transverse axis through the
+/// centre, I_rod = inertia (I - e e^T). With e and c in the plane the
+/// products with their z components vanish and I_rod - m S(c)^2 has five
+/// non-zero entries:
+///
+/// ```text
+/// [ inertia (1 - ex^2) + m cy^2,   -inertia ex ey - m cx cy,    0                         ]
+/// [ -inertia ex ey - m cx cy,      inertia (1 - ey^2) + m cx^2, 0                         ]
+/// [ 0,                             0,                           inertia + m (cx^2 + cy^2) ]
+/// ```
+fn rod_inertia_about<S: Real>(m: S, inertia: S, e: &Vector3<S>, c: &Vector3<S>) -> Matrix3<S> {
+    let one = S::one();
+    let xy = -(inertia * e.x * e.y) - m * c.x * c.y;
+    Matrix3::new(
+        inertia * (one - e.x * e.x) + m * c.y * c.y,
+        xy,
+        S::zero(),
+        xy,
+        inertia * (one - e.y * e.y) + m * c.x * c.x,
+        S::zero(),
+        S::zero(),
+        S::zero(),
+        inertia + m * (c.x * c.x + c.y * c.y),
+    )
+}
+
+/// Adds to `lambda` the rigid-body mass matrix about the head origin of a
+/// uniform rod in the head's x-y plane, of mass `m`, direction `e` and
+/// centre `r` (Fossen 2021, eq. 3.44: [m I3, -m S(r); m S(r), I_rod - m
+/// S(r)^2], `inertia` as for [`rod_inertia_about`]): the sixteen entries that
+/// are not zero for e and r in the plane.
+fn add_planar_rod_mass<S: Real>(
+    lambda: &mut Matrix6<S>,
+    m: S,
+    inertia: S,
+    e: &Vector3<S>,
+    r: &Vector3<S>,
+) {
+    for d in 0..3 {
+        lambda[(d, d)] += m;
+    }
+    // m S(r), r = (rx, ry, 0), and its transpose with the minus sign.
+    let (mx, my) = (m * r.x, m * r.y);
+    for (row, col, v) in [(0, 5, -my), (1, 5, mx), (2, 3, my), (2, 4, -mx)] {
+        lambda[(row, col)] += v;
+        lambda[(col, row)] += v;
+    }
+    let i_o = rod_inertia_about(m, inertia, e, r);
+    lambda[(3, 3)] += i_o[(0, 0)];
+    lambda[(3, 4)] += i_o[(0, 1)];
+    lambda[(4, 3)] += i_o[(1, 0)];
+    lambda[(4, 4)] += i_o[(1, 1)];
+    lambda[(5, 5)] += i_o[(2, 2)];
+}
+
+/// Adds to `lambda` the added mass of the water a link carries, about the
+/// head origin: the spatial inertia [mu0 n n^T, mu1 n z^T; mu1 z n^T, mu2 z
+/// z^T] about the joint p is mu0 a a^T + mu1 (a b^T + b a^T) + mu2 b b^T with
+/// a = [n; 0], b = [0; z], and the motion transform to the origin maps a
+/// to [n; p x n] and b to itself. With p and n in the head's x-y plane, a =
+/// (nx, ny, 0, 0, 0, (p x n)_z) and b = (0, 0, 0, 0, 0, 1): only the rows and
+/// columns 0, 1 and 5 change.
+fn add_planar_added_mass<S: Real>(
+    lambda: &mut Matrix6<S>,
+    am: &crate::model::physics::lighthill::LinkAddedMass,
+    p: &Vector3<S>,
+    n: &Vector3<S>,
+) {
+    let (mu0, mu1, mu2) = (lit::<S>(am.mu0), lit::<S>(am.mu1), lit::<S>(am.mu2));
+    let a = [(0, n.x), (1, n.y), (5, p.x * n.y - p.y * n.x)];
+    for &(r, ar) in &a {
+        for &(c, ac) in &a {
+            lambda[(r, c)] += mu0 * ar * ac;
+        }
+    }
+    for &(r, ar) in &a {
+        lambda[(r, 5)] += mu1 * ar;
+        lambda[(5, r)] += mu1 * ar;
+    }
+    lambda[(5, 5)] += mu2;
 }
 
 /// M and rhs: the head block M_hh = M_RB + M_A + Lambda^c_1 with rhs_h =

@@ -98,6 +98,19 @@ mod tableau {
     ];
 }
 
+/// `out = sum_j w_j k_j` over the weights `w` and the first `w.len()`
+/// stages `k`, accumulated in the order of j for every element.
+fn weighted_sum(out: &mut [f64], w: &[f64], k: &[Vec<f64>]) {
+    for (o, &k0) in out.iter_mut().zip(&k[0]) {
+        *o = w[0] * k0;
+    }
+    for (wj, kj) in w.iter().zip(k).skip(1) {
+        for (o, &x) in out.iter_mut().zip(kj) {
+            *o += wj * x;
+        }
+    }
+}
+
 /// Dormand-Prince 5(4) with its scratch allocated once (no allocation per
 /// step as long as the state length stays [`Dopri5::dim`]).
 #[derive(Debug, Clone)]
@@ -105,6 +118,8 @@ pub struct Dopri5 {
     k: [Vec<f64>; 7],
     /// Stage states, then the new state.
     tmp: Vec<f64>,
+    /// The error estimate h^-1 (y5 - y4) of an attempt.
+    err: Vec<f64>,
     /// The state at the start of a call, restored on error.
     start: Vec<f64>,
     /// Accepted and rejected steps since creation (for studies and tests).
@@ -119,6 +134,7 @@ impl Dopri5 {
         Self {
             k: std::array::from_fn(|_| vec![0.0; n]),
             tmp: vec![0.0; n],
+            err: vec![0.0; n],
             start: vec![0.0; n],
             counts: StepCounts::default(),
             switching: Switching::default(),
@@ -176,12 +192,13 @@ impl<S: OdeSystem> EmbeddedMethod<S> for Dopri5 {
         let rows: [&[f64]; 6] = [&A2, &A3, &A4, &A5, &A6, &B];
         for (s, row) in rows.iter().enumerate() {
             let stage = s + 1;
-            for (i, out) in self.tmp.iter_mut().enumerate() {
-                let mut acc = 0.0;
-                for (j, a) in row.iter().enumerate() {
-                    acc += a * self.k[j][i];
-                }
-                *out = y[i] + h * acc;
+            // tmp = y + h sum_j a_j k_j, the sum taken over j for the whole
+            // vector at once (the same operations in the same order as
+            // element by element, without an index per element and stage).
+            let (ks, _) = self.k.split_at(stage);
+            weighted_sum(&mut self.tmp, row, ks);
+            for (t, &yi) in self.tmp.iter_mut().zip(y) {
+                *t = yi + h * *t;
             }
             if self.tmp.iter().any(|v| !v.is_finite()) {
                 return Ok(f64::INFINITY);
@@ -195,13 +212,10 @@ impl<S: OdeSystem> EmbeddedMethod<S> for Dopri5 {
                 .map_err(AdaptiveError::System)?;
         }
         // tmp now holds y_{n+1} (the B row) and k[6] = f(t + h, y_{n+1}).
+        weighted_sum(&mut self.err, &E, &self.k);
         let mut sum = 0.0;
-        for (i, &yi) in y.iter().enumerate() {
-            let mut e = 0.0;
-            for (j, w) in E.iter().enumerate() {
-                e += w * self.k[j][i];
-            }
-            let sc = tol.atol + tol.rtol * yi.abs().max(self.tmp[i].abs());
+        for ((&e, &yi), &yn) in self.err.iter().zip(y).zip(&self.tmp) {
+            let sc = tol.atol + tol.rtol * yi.abs().max(yn.abs());
             let r = h * e / sc;
             sum += r * r;
         }
