@@ -14,7 +14,7 @@
 //! refuses two anonymous scripts, so the link names lld instead of taking
 //! whichever linker the toolchain defaults to (rustup's rustc defaults to
 //! its bundled rust-lld, Debian's to GNU ld). fish.so then exports the
-//! `fmi2*` functions of `fmi_layer::FMI2_FUNCTIONS` and `FMI2_ME_FUNCTIONS`
+//! `fmi2*` functions of `fmi_layer::fmi2::FMI2_FUNCTIONS` and `FMI2_ME_FUNCTIONS`
 //! (Co-Simulation and Model Exchange) and nothing else (checked on the
 //! shipped binaries by the packager and tests/platforms.rs).
 //!

@@ -7,7 +7,7 @@ use crate::model::fish::clock::Clock;
 use crate::model::fish::command::CommandHold;
 use crate::model::{Fish, Inputs, ModelError};
 use crate::table::{TailTable, links2};
-use fmi_layer::machine::Interface;
+use fmi_layer::interface::Interface;
 use fmi_layer::model_exchange::{ModelExchange, ModelExchangeHooks, states};
 use fmi_layer::slave::{Slave, StepError, Values};
 use fmi_layer::variables::{Causality, ModelInfo, ValueReference};

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 use fish::slave::FishSlave;
-use fmi_layer::fmi2_functions;
+use fmi_layer::fmi2::fmi2_functions;
 use fmi_layer::slave::Slave;
 
 /// What fish.so exports: the common, Co-Simulation and Model Exchange functions.

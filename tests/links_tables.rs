@@ -9,9 +9,10 @@
 use fish::model::{Inputs, Outputs};
 use fish::slave::FishSlaveOf;
 use fish::table::{self, TailTable};
+use fmi_layer::fmi2::model_description::model_description_xml_of;
 use fmi_layer::guid::guid_of;
-use fmi_layer::model_description::{check_table, model_description_xml_of};
 use fmi_layer::model_exchange::states;
+use fmi_layer::rules::check_table;
 use fmi_layer::slave::{Slave, Values};
 use fmi_layer::variables::{Causality, VarType};
 

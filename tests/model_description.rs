@@ -11,8 +11,9 @@ use std::path::PathBuf;
 
 use fish::slave::FishSlave;
 use fish::table::MODEL_INFO;
+use fmi_layer::fmi2::model_description::model_description_xml_of;
 use fmi_layer::guid::guid_of;
-use fmi_layer::model_description::{check_table, effective_initial, model_description_xml_of};
+use fmi_layer::rules::{check_table, effective_initial};
 use fmi_layer::variables::{Causality, Initial, Start, VarType, Variability};
 
 fn committed_path() -> PathBuf {
@@ -85,7 +86,7 @@ fn fmi_rs_parses_and_validates_it() {
     assert_eq!(d.modelName, MODEL_INFO.model_name);
     assert_eq!(
         d.generationTool.as_deref(),
-        Some(fmi_layer::model_description::generation_tool(&MODEL_INFO).as_str())
+        Some(fmi_layer::description::generation_tool(&MODEL_INFO).as_str())
     );
     assert_eq!(
         d.generationDateAndTime, None,

@@ -303,7 +303,7 @@ fn needed(objdump: &str, lib: &Path) -> Vec<String> {
 /// The functions a model's library exports: the common and Co-Simulation
 /// ones, and the Model Exchange ones when it offers that interface.
 fn fmi2_functions(model_exchange: bool) -> Vec<String> {
-    let mut v: Vec<String> = fmi_layer::fmi2_functions(model_exchange)
+    let mut v: Vec<String> = fmi_layer::fmi2::fmi2_functions(model_exchange)
         .iter()
         .map(|s| s.to_string())
         .collect();

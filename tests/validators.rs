@@ -19,7 +19,7 @@ use std::process::Command;
 
 use fish::slave::FishSlave;
 use fish::table::MODEL_INFO;
-use fmi_layer::model_description::model_description_xml_of;
+use fmi_layer::fmi2::model_description::model_description_xml_of;
 use packaged::{repo_root, text, tool};
 
 /// fish.fmu, built by the packager for this test binary.

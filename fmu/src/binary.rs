@@ -1,7 +1,8 @@
 //! Checks on a built shared library before it is packaged: the object
-//! format and machine of its platform, exactly the `fmi2*` functions of its
-//! model (the 34 of Co-Simulation, or those and the 10 of Model Exchange
-//! for a model that offers it: [`exported_functions`](crate::exported_functions))
+//! format and machine of its platform, exactly the FMI functions of its
+//! model and version (FMI 2.0's 34 of Co-Simulation, or those and the 10
+//! of Model Exchange for a model that offers it; FMI 3.0's 75:
+//! [`FmiVersion::exported_functions`](crate::FmiVersion::exported_functions))
 //! plus what the platform forces ([`Platform::extra_exports`]) as its
 //! dynamic symbols, and on Linux no glibc symbol version above
 //! [`GLIBC_FLOOR`].
@@ -85,8 +86,8 @@ pub fn inspect(data: &[u8]) -> Result<(object::File<'_>, Inspection), String> {
 }
 
 /// Every problem of `data` as the library of `platform` exporting exactly
-/// `functions` (the `fmi2*` names) plus the platform's forced extras; empty
-/// if none.
+/// `functions` (the `fmi2*` or `fmi3*` names) plus the platform's forced
+/// extras; empty if none.
 pub fn problems(platform: &Platform, functions: &[&str], data: &[u8]) -> Vec<String> {
     let (file, found) = match inspect(data) {
         Ok(x) => x,

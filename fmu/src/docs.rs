@@ -6,10 +6,10 @@
 //! it renders as `NAME` and fails the build if the table has no such
 //! variable, so the documentation cannot drift from the interface.
 
-use fmi_layer::model_description::{
-    XmlWriter, causality_name, format_f64, generation_tool, type_name, variability_name,
-};
+use fmi_layer::description::generation_tool;
+use fmi_layer::fmi2::model_description::{causality_name, type_name, variability_name};
 use fmi_layer::variables::{Causality, ModelInfo, Start, Variable};
+use fmi_layer::xml::{XmlWriter, format_f64};
 
 /// Escapes text for HTML element content and double-quoted attributes:
 /// the XML writer's escaping (`&`, `<`, `>`, `"` as entities; tab and line

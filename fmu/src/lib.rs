@@ -1,26 +1,35 @@
-//! The packager: one road from any model of the FMI layer to its `.fmu`.
+//! The packager: one road from any model of the FMI layer to its `.fmu`,
+//! FMI 2.0 or FMI 3.0.
 //!
 //! A model crate is packaged by a binary of this crate that names it
-//! ([`ModelPackage`]) and calls [`main`] with its [`Slave`]:
-//! `cargo run --release -p fmu` for fish.fmu (`src/bin/fish.rs`) and
-//! `cargo run --release -p fmu --bin controller` for controller.fmu. One
-//! binary per model, because each model's library exports the same `fmi2*`
-//! symbols and two of them cannot be linked into one program. The road:
+//! ([`ModelPackage`], whose [`FmiVersion`] says which standard) and calls
+//! [`main`] with its [`Slave`]: `cargo run --release -p fmu` for fish.fmu
+//! (`src/bin/fish.rs`, `--links n` for the fish with n tail links),
+//! `--bin fish_fmi3` for fish_fmi3.fmu, `--bin controller` and `--bin
+//! controller_fmi3` for the autopilot. One binary per archive, each
+//! linking only its own model crate, because the model libraries export
+//! the same `fmi2*` symbols and two of them cannot be linked into one
+//! program. The road ([`package`]), the same for every model and both
+//! versions:
 //! 1. Checks the variable table ([`check_table`]) and that the model's
-//!    committed `modelDescription.xml` is the one generated from it (else:
-//!    regenerate it with the model's drift test, named in the message).
+//!    committed `modelDescription.xml`, if it has one, is the one
+//!    generated from it (else: regenerate it with the model's drift test,
+//!    named in the message); generates the version's XML.
 //! 2. Simulates the default experiment in-process through the model's
 //!    `Slave` for the reference result: every output, the input file and
 //!    the options ([`mod@reference`], FMI cross-check form).
 //! 3. Checks that every platform's toolchain is here ([`platforms`]); if
 //!    one is not, stops before any build with the packages to install.
 //! 4. Builds the model's cdylib for each platform ([`cdylib`]) and checks
-//!    each library: format, machine, exactly the `fmi2*` exports and the
+//!    each library: format, machine, exactly the version's exports and the
 //!    glibc floor ([`binary`]).
 //! 5. Renders `documentation/index.html` from the model's template
 //!    ([`docs`]) and copies the other files of its documentation folder.
 //! 6. Writes `<target dir>/fmu/<id>.fmu` (deterministic zip, [`archive`])
 //!    and, next to it, `<id>_ref.csv`, `<id>_ref.opt` and `<id>_in.csv`.
+//!
+//! What the version changes (the modelIdentifier, the XML, the exports,
+//! the folders under `binaries/`) is in [`version`].
 //!
 //! `--platforms linux64,win64` builds only those (the run says which it
 //! leaves out). Any failure stops the run with a message naming its
@@ -30,52 +39,43 @@ pub mod archive;
 pub mod binary;
 pub mod cdylib;
 pub mod docs;
-pub mod fmi3;
 pub mod platforms;
 pub mod reference;
+pub mod version;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use archive::{Entry, write_zip};
 use cargo_metadata::MetadataCommand;
-use fmi_layer::model_description::{check_table, model_description_xml_of};
+use fmi_layer::fmi2::model_description::model_description_xml_of;
+use fmi_layer::rules::check_table;
 use fmi_layer::slave::Slave;
-use fmi_layer::variables::ModelInfo;
 use platforms::{PLATFORMS, Platform};
 use reference::Reference;
-
-/// The functions every packaged library exports: the layer's (the
-/// Co-Simulation set; a model with Model Exchange exports
-/// [`FMI2_ME_FUNCTIONS`] too, see [`exported_functions`]).
-pub use fmi_layer::{FMI2_FUNCTIONS, FMI2_ME_FUNCTIONS};
-
-/// Exactly the `fmi2*` functions the library of model `S` must export:
-/// the 34 of Co-Simulation, and the 10 of Model Exchange too when the
-/// model offers it ([`Slave::MODEL_EXCHANGE`]).
-pub fn exported_functions<S: Slave>() -> Vec<&'static str> {
-    fmi_layer::fmi2_functions(S::MODEL_EXCHANGE.is_some())
-}
+pub use version::FmiVersion;
 
 /// What the packager needs to know of a model besides its `Slave`.
 #[derive(Debug, Clone, Copy)]
 pub struct ModelPackage {
+    /// The FMI version of the archive (and, for FMI 3.0, its
+    /// modelIdentifier).
+    pub fmi: FmiVersion,
     /// The cargo package that builds the cdylib (`fish-fmu`).
     pub package: &'static str,
     /// The cdylib's library name (the archive names the library after the
     /// modelIdentifier, which may differ: `fish3links.so` is `libfish.so`
     /// built for three links).
     pub lib_name: &'static str,
-    /// The package's folder, relative to the workspace root, holding the
-    /// committed `modelDescription.xml`, which must be the one generated;
-    /// `None` for a model whose XML is generated only (the fish with n
-    /// tail links).
-    pub dir: Option<&'static str>,
+    /// The model's committed FMI 2.0 `modelDescription.xml`, which must be
+    /// the one generated; `None` for a model whose XML is generated only
+    /// (the fish with n tail links, the FMI 3.0 archives: both come from
+    /// the table that the committed FMI 2.0 XML is checked against).
+    pub committed_xml: Option<CommittedXml>,
     /// Environment variables of the cdylib's build: what selects the model
-    /// the library exports (`FISH_TAIL_LINKS`).
+    /// the library exports and its FMI version (`FISH_TAIL_LINKS`,
+    /// `FISH_FMI`).
     pub build_env: &'static [(&'static str, &'static str)],
-    /// The command that regenerates the committed XML (named when it drifted).
-    pub regenerate_xml: &'static str,
     /// The documentation template (`{{key}}` placeholders, [`docs::render`]).
     pub doc_template: &'static str,
     /// Folder, relative to the workspace root, whose other files go to
@@ -87,6 +87,34 @@ pub struct ModelPackage {
     pub record_every: u64,
 }
 
+/// A committed `modelDescription.xml` and how to regenerate it.
+#[derive(Debug, Clone, Copy)]
+pub struct CommittedXml {
+    /// The package's folder, relative to the workspace root, holding it.
+    pub dir: &'static str,
+    /// The command that regenerates it (named when it drifted).
+    pub regenerate: &'static str,
+}
+
+impl CommittedXml {
+    /// Whether the committed file under `root` is the FMI 2.0 XML of model
+    /// `S`; else the error that says how to regenerate it.
+    fn check<S: Slave>(&self, root: &Path) -> Result<(), String> {
+        let path = root.join(self.dir).join("modelDescription.xml");
+        let committed = std::fs::read_to_string(&path)
+            .map_err(|e| format!("reading {}: {e}", path.display()))?;
+        if committed != model_description_xml_of::<S>() {
+            return Err(format!(
+                "{} is not the one generated from the variable table.\n\
+                 Regenerate and commit it:\n  {}",
+                path.display(),
+                self.regenerate
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// Everything the archive holds besides the shared libraries.
 pub struct Contents {
     pub xml: String,
@@ -96,18 +124,14 @@ pub struct Contents {
 }
 
 /// The archive's entries, in the order they are written: the XML first,
-/// then one library per platform, the documentation and the reference
-/// result with its input file.
-pub fn fmu_entries(
-    info: &ModelInfo,
-    contents: &Contents,
-    libraries: Vec<(&Platform, Vec<u8>)>,
-) -> Vec<Entry> {
-    let id = info.model_identifier;
+/// then the libraries (each at its path in the archive), the
+/// documentation and the reference result with its input file, named
+/// after the modelIdentifier `id`.
+pub fn fmu_entries(id: &str, contents: &Contents, libraries: Vec<(String, Vec<u8>)>) -> Vec<Entry> {
     let mut entries = vec![Entry::file("modelDescription.xml", contents.xml.as_bytes())];
-    for (platform, data) in libraries {
+    for (name, data) in libraries {
         entries.push(Entry {
-            name: platform.archive_path(id),
+            name,
             data,
             executable: true,
         });
@@ -119,13 +143,9 @@ pub fn fmu_entries(
     for (name, data) in &contents.extra_docs {
         entries.push(Entry::file(format!("documentation/{name}"), data.clone()));
     }
-    let r = &contents.reference;
-    entries.push(Entry::file(format!("extra/{id}_ref.csv"), r.csv.as_bytes()));
-    entries.push(Entry::file(format!("extra/{id}_ref.opt"), r.opt.as_bytes()));
-    entries.push(Entry::file(
-        format!("extra/{id}_in.csv"),
-        r.input_csv.as_bytes(),
-    ));
+    for (suffix, text) in contents.reference.files() {
+        entries.push(Entry::file(format!("extra/{id}{suffix}"), text.as_bytes()));
+    }
     entries
 }
 
@@ -158,12 +178,17 @@ pub fn extra_docs(dir: &Path) -> Result<Vec<(String, Vec<u8>)>, String> {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Options {
     pub platforms: Vec<&'static Platform>,
+    /// Whether `--platforms` named them (else: every platform).
+    pub named: bool,
 }
 
 /// Parses `[--platforms a,b,...]`; every platform by default.
 pub fn parse_args(args: &[String]) -> Result<Options, String> {
     let usage = "usage: cargo run --release -p fmu [--bin MODEL] -- [--links 1..8 (the fish only)] [--platforms linux64,win64,aarch64-linux]";
-    let mut platforms: Vec<&'static Platform> = PLATFORMS.iter().collect();
+    let mut options = Options {
+        platforms: PLATFORMS.iter().collect(),
+        named: false,
+    };
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         let list = match arg.as_str() {
@@ -175,7 +200,8 @@ pub fn parse_args(args: &[String]) -> Result<Options, String> {
                 None => return Err(format!("unexpected argument {other:?}; {usage}")),
             },
         };
-        platforms = Vec::new();
+        let platforms = &mut options.platforms;
+        platforms.clear();
         for name in list.split(',').filter(|s| !s.is_empty()) {
             let p = Platform::by_folder(name).ok_or_else(|| {
                 let known: Vec<&str> = PLATFORMS.iter().map(|p| p.folder).collect();
@@ -188,22 +214,23 @@ pub fn parse_args(args: &[String]) -> Result<Options, String> {
         if platforms.is_empty() {
             return Err(format!("--platforms names no platform; {usage}"));
         }
+        options.named = true;
     }
-    Ok(Options { platforms })
+    Ok(options)
 }
 
 /// Where everything is: the cargo that runs the packager, the workspace
 /// root and the target directory as cargo sees them (CARGO_TARGET_DIR and
 /// config included).
-pub(crate) struct Workspace {
-    pub(crate) cargo: PathBuf,
-    pub(crate) root: PathBuf,
-    pub(crate) target_dir: PathBuf,
+struct Workspace {
+    cargo: PathBuf,
+    root: PathBuf,
+    target_dir: PathBuf,
 }
 
 impl Workspace {
     /// Asks `cargo metadata`.
-    pub(crate) fn find() -> Result<Workspace, String> {
+    fn find() -> Result<Workspace, String> {
         let cargo = PathBuf::from(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()));
         let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("../Cargo.toml");
         let metadata = MetadataCommand::new()
@@ -220,11 +247,12 @@ impl Workspace {
     }
 }
 
-/// Packages the model `S` described by `model` and returns the archive's
-/// path.
+/// Packages the model `S` described by `model`, in its FMI version, and
+/// returns the archive's path.
 pub fn package<S: Slave>(model: &ModelPackage, options: &Options) -> Result<PathBuf, String> {
     let info = S::info();
-    let id = info.model_identifier;
+    let fmi = model.fmi;
+    let id = fmi.model_identifier(info);
 
     let Workspace {
         cargo,
@@ -232,30 +260,22 @@ pub fn package<S: Slave>(model: &ModelPackage, options: &Options) -> Result<Path
         target_dir,
     } = Workspace::find()?;
 
-    // 1. The table and the committed XML.
+    // 1. The table, the committed XML; the version's XML.
     let problems = check_table(info);
     if !problems.is_empty() {
         return Err(format!(
-            "the variable table of {id} is not valid FMI 2.0:\n  {}",
+            "the variable table of {id} is not valid FMI 2.0 (both versions' XML are \
+             written from it):\n  {}",
             problems.join("\n  ")
         ));
     }
-    let xml = model_description_xml_of::<S>();
-    if let Some(dir) = model.dir {
-        let committed_path = root.join(dir).join("modelDescription.xml");
-        let committed = std::fs::read_to_string(&committed_path)
-            .map_err(|e| format!("reading {}: {e}", committed_path.display()))?;
-        if committed != xml {
-            return Err(format!(
-                "{} is not the one generated from the variable table.\n\
-                 Regenerate and commit it:\n  {}",
-                committed_path.display(),
-                model.regenerate_xml
-            ));
-        }
+    if let Some(committed) = &model.committed_xml {
+        committed.check::<S>(&root)?;
     }
+    let xml = fmi.model_description::<S>(id)?;
 
-    // 2. The reference result.
+    // 2. The reference result (the same model and the same run in both
+    // versions).
     let de = info.default_experiment;
     eprintln!(
         "simulating {id}'s default experiment ({} to {} s, step {} s) for the reference result",
@@ -266,9 +286,10 @@ pub fn package<S: Slave>(model: &ModelPackage, options: &Options) -> Result<Path
         .map_err(|e| format!("no reference result, so no FMU: {e}"))?;
 
     // 3. Every toolchain, before any build.
+    let platforms = fmi.platforms(options)?;
     let tools = cdylib::Tools::new(cargo, &root);
     let mut missing = Vec::new();
-    for p in &options.platforms {
+    for p in &platforms {
         for r in tools.missing(p) {
             missing.push(format!("{}: {} ({})", p.folder, r.what, r.package));
         }
@@ -283,7 +304,7 @@ pub fn package<S: Slave>(model: &ModelPackage, options: &Options) -> Result<Path
     }
     let left_out: Vec<&str> = PLATFORMS
         .iter()
-        .filter(|p| !options.platforms.contains(p))
+        .filter(|p| !platforms.contains(p))
         .map(|p| p.folder)
         .collect();
     if !left_out.is_empty() {
@@ -293,25 +314,27 @@ pub fn package<S: Slave>(model: &ModelPackage, options: &Options) -> Result<Path
         );
     }
 
-    // 4. The libraries, checked.
+    // 4. The libraries, checked: exactly the version's functions.
+    let exports = fmi.exported_functions::<S>();
     let mut libraries = Vec::new();
-    for p in &options.platforms {
+    for p in &platforms {
         let path = cdylib::build(&tools, &root, &target_dir, p, model)?;
         let data = std::fs::read(&path).map_err(|e| format!("reading {}: {e}", path.display()))?;
-        let problems = binary::problems(p, &exported_functions::<S>(), &data);
+        let problems = binary::problems(p, &exports, &data);
         if !problems.is_empty() {
             return Err(format!(
-                "{} ({}) is not fit to ship:\n  {}",
+                "{} ({}) is not fit to ship as {}:\n  {}",
                 path.display(),
-                p.folder,
+                fmi.folder(p),
+                fmi.name(),
                 problems.join("\n  ")
             ));
         }
-        libraries.push((*p, data));
+        libraries.push((fmi.archive_path(p, id), data));
     }
 
     // 5. The documentation.
-    let binaries: Vec<String> = libraries.iter().map(|(p, _)| p.archive_path(id)).collect();
+    let binaries: Vec<String> = libraries.iter().map(|(name, _)| name.clone()).collect();
     let guid = fmi_layer::guid::guid_of::<S>();
     let archive = docs::Archive {
         reference_variables: &outputs,
@@ -333,13 +356,8 @@ pub fn package<S: Slave>(model: &ModelPackage, options: &Options) -> Result<Path
     std::fs::create_dir_all(&out_dir)
         .map_err(|e| format!("creating {}: {e}", out_dir.display()))?;
     let fmu_path = out_dir.join(format!("{id}.fmu"));
-    write_zip(&fmu_path, &fmu_entries(info, &contents, libraries))?;
-    let r = &contents.reference;
-    for (suffix, text) in [
-        ("_ref.csv", &r.csv),
-        ("_ref.opt", &r.opt),
-        ("_in.csv", &r.input_csv),
-    ] {
+    write_zip(&fmu_path, &fmu_entries(id, &contents, libraries))?;
+    for (suffix, text) in contents.reference.files() {
         let path = out_dir.join(format!("{id}{suffix}"));
         std::fs::write(&path, text).map_err(|e| format!("writing {}: {e}", path.display()))?;
     }
@@ -382,9 +400,11 @@ mod tests {
     fn every_platform_by_default_and_a_chosen_few_on_request() {
         let all = parse_args(&[]).expect("no arguments");
         assert_eq!(all.platforms.len(), PLATFORMS.len());
+        assert!(!all.named);
         let two = parse_args(&strings(&["--platforms", "win64,linux64,win64"])).expect("list");
         let names: Vec<&str> = two.platforms.iter().map(|p| p.folder).collect();
         assert_eq!(names, ["win64", "linux64"]);
+        assert!(two.named);
         let eq = parse_args(&strings(&["--platforms=aarch64-linux"])).expect("list");
         assert_eq!(eq.platforms[0].folder, "aarch64-linux");
         for bad in [
@@ -395,25 +415,5 @@ mod tests {
         ] {
             assert!(parse_args(&strings(bad)).is_err(), "{bad:?}");
         }
-    }
-
-    #[test]
-    fn a_model_exports_the_co_simulation_set_or_all_of_fmi2() {
-        use fmi_layer::testing::{CsOnlyLag, Lag};
-        assert_eq!(exported_functions::<CsOnlyLag>(), FMI2_FUNCTIONS.to_vec());
-        let all = exported_functions::<Lag>();
-        assert_eq!(all.len(), 44);
-        assert_eq!(all[..34], FMI2_FUNCTIONS);
-        assert_eq!(all[34..], FMI2_ME_FUNCTIONS);
-    }
-
-    #[test]
-    fn the_export_list_is_the_standards() {
-        // 34 distinct names, all fmi2.
-        let mut names = FMI2_FUNCTIONS.to_vec();
-        names.sort();
-        names.dedup();
-        assert_eq!(names.len(), 34);
-        assert!(names.iter().all(|n| n.starts_with("fmi2")));
     }
 }

@@ -47,7 +47,8 @@ pub enum Linker {
 /// One platform of the archive.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Platform {
-    /// The folder under `binaries/` in an FMI 2.0 archive.
+    /// The folder under `binaries/` in an FMI 2.0 archive, and the
+    /// platform's name on the command line (`--platforms linux64`).
     pub folder: &'static str,
     /// rustc's target triple.
     pub triple: &'static str,
@@ -57,7 +58,7 @@ pub struct Platform {
     pub format: BinaryFormat,
     pub architecture: Architecture,
     /// Extra dynamic symbols the platform forces on the library besides the
-    /// `fmi2*` functions: rustc's `.def` file for a Windows DLL lists every
+    /// FMI functions: rustc's `.def` file for a Windows DLL lists every
     /// `#[no_mangle]` function of every crate linked, and the MinGW linker
     /// takes no version script, so fmi-sys's `callback_log` is exported too.
     pub extra_exports: &'static [&'static str],
@@ -111,14 +112,15 @@ impl Platform {
         }
     }
 
-    /// The library's path inside the archive: `binaries/<folder>/<id>.<ext>`
-    /// (no `lib` prefix: the name is the modelIdentifier).
-    pub fn archive_path(&self, model_identifier: &str) -> String {
+    /// The library's file name inside the archive, `<id>.<ext>` (no `lib`
+    /// prefix: the name is the modelIdentifier); its folder is the FMI
+    /// version's ([`FmiVersion::archive_path`](crate::version::FmiVersion::archive_path)).
+    pub fn library_file(&self, model_identifier: &str) -> String {
         let ext = match self.format {
             BinaryFormat::Pe => "dll",
             _ => "so",
         };
-        format!("binaries/{}/{model_identifier}.{ext}", self.folder)
+        format!("{model_identifier}.{ext}")
     }
 
     /// The target as cargo is given it: cargo-zigbuild takes the glibc
@@ -184,15 +186,14 @@ mod tests {
     #[test]
     fn folders_and_file_names() {
         let linux = Platform::by_folder("linux64").expect("linux64");
-        assert_eq!(linux.archive_path("fish"), "binaries/linux64/fish.so");
+        assert_eq!(linux.library_file("fish"), "fish.so");
         assert_eq!(linux.cargo_file_name("fish"), "libfish.so");
         assert_eq!(linux.cargo_target(), "x86_64-unknown-linux-gnu.2.17");
         let win = Platform::by_folder("win64").expect("win64");
-        assert_eq!(win.archive_path("fish"), "binaries/win64/fish.dll");
+        assert_eq!(win.library_file("fish"), "fish.dll");
         assert_eq!(win.cargo_file_name("fish"), "fish.dll");
         assert_eq!(win.cargo_target(), "x86_64-pc-windows-gnu");
         let arm = Platform::by_folder("aarch64-linux").expect("aarch64");
-        assert_eq!(arm.archive_path("fish"), "binaries/aarch64-linux/fish.so");
         assert_eq!(arm.cargo_target(), "aarch64-unknown-linux-gnu.2.17");
         assert!(Platform::by_folder("darwin64").is_none());
     }

@@ -15,9 +15,9 @@
 //! start + k stepSize, computed from k, and each step runs from one grid
 //! point to the next, as fmpy's `simulate` does.
 
-use fmi_layer::model_description::format_f64;
 use fmi_layer::slave::{Slave, StepError, Values};
 use fmi_layer::variables::{Causality, ModelInfo, Start, VarType};
+use fmi_layer::xml::format_f64;
 
 /// The relative tolerance written to `_ref.opt` (`RelTol`): the value the
 /// cross-check rules show and their examples use. The FMU integrates with
@@ -40,6 +40,19 @@ pub struct Reference {
     /// `<Model>_in.csv`: the inputs at their start values, at the start and
     /// the stop time (the reference run holds every input constant).
     pub input_csv: String,
+}
+
+impl Reference {
+    /// The three files by the suffix of their name after the
+    /// modelIdentifier, in the archive's order: `_ref.csv`, `_ref.opt`,
+    /// `_in.csv`.
+    pub fn files(&self) -> [(&'static str, &str); 3] {
+        [
+            ("_ref.csv", &self.csv),
+            ("_ref.opt", &self.opt),
+            ("_in.csv", &self.input_csv),
+        ]
+    }
 }
 
 /// The names of every output of the table, in table order.

@@ -1,12 +1,14 @@
-//! controller.fmu: the heading and speed autopilot of fish.fmu as an FMI 2.0
-//! Co-Simulation FMU, exported from the same generic layer as fish.fmu
+//! controller.fmu: the heading and speed autopilot of fish.fmu as a
+//! Co-Simulation FMU of FMI 2.0 (and of FMI 3.0, controller_fmi3.fmu),
+//! exported from the same generic layer as fish.fmu
 //! (the `fmi-layer` crate), with no change to that layer: the proof that
 //! the layer is generic.
 //!
 //! - [`autopilot`]: the control law, pure safe Rust (no FMI types).
 //! - [`table`]: the variable table, bound to the fields it stands for.
 //! - [`slave`]: the adapter to the layer.
-//! - `exports`: the 34 `fmi2*` functions, one macro call.
+//! - `exports`: the 34 `fmi2*` functions (or the 75 `fmi3*`), one macro
+//!   call.
 //!
 //! Connected to fish.fmu (x, y, yaw from the fish; tbf, tail_offset to it),
 //! it makes the fish follow up to eight waypoints: the SSP system built by

@@ -9,7 +9,8 @@ use std::path::PathBuf;
 
 use controller::slave::ControllerSlave;
 use controller::table::{MODEL_INFO, Var};
-use fmi_layer::model_description::{check_table, model_description_xml};
+use fmi_layer::fmi2::model_description::model_description_xml;
+use fmi_layer::rules::check_table;
 use fmi_layer::slave::{Slave, Values};
 
 #[test]

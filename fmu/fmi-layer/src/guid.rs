@@ -6,7 +6,8 @@
 //! [`ModelInfo`] means any change to the table (a variable added, a unit,
 //! start, range, description or dependency changed, a new version) gives a
 //! new GUID, and the XML and the binary, built from the same table, always
-//! agree.
+//! agree. FMI 3.0 archives carry the same value as their
+//! `instantiationToken`.
 //!
 //! The GUID is the SHA-256 (FIPS 180-4) of a canonical, length-prefixed
 //! encoding of every field of the [`ModelInfo`], truncated to 128 bits and

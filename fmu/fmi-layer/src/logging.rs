@@ -2,8 +2,9 @@
 //!
 //! The layer writes nothing to stdout or stderr: every message goes to the
 //! [`LogSink`] given at instantiation (in an FMU, the importer's
-//! `fmi2CallbackLogger`, see [`ffi`](super::ffi)). Categories are the model's
-//! declared `LogCategories` (`ModelInfo::log_categories`).
+//! `fmi2CallbackLogger`, see [`fmi2::ffi`](crate::fmi2::ffi), or its FMI 3.0
+//! `logMessage` callback, see [`fmi3::ffi`](crate::fmi3::ffi)). Categories
+//! are the model's declared `LogCategories` (`ModelInfo::log_categories`).
 //!
 //! Which messages are sent:
 //! - messages with a status of fmi2Warning or worse (the reasons for a
@@ -19,41 +20,27 @@
 
 use std::ffi::{CStr, CString};
 
-use fmi_sys::fmi2::{
-    fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error, fmi2Status_fmi2Fatal,
-    fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
-};
-
 use super::variables::LogCategory;
 
-/// The status of an FMI 2.0 call (`fmi2Status` without fmi2Pending, which
-/// this layer never returns).
+/// The status of a call, in FMI 2.0 and FMI 3.0 alike (`fmi2Status`
+/// without fmi2Pending, which this layer never returns; `fmi3Status`). Each
+/// side turns it into its C value: [`fmi2::ffi::to_fmi2`](crate::fmi2::ffi::to_fmi2),
+/// [`fmi3::ffi::to_fmi3`](crate::fmi3::ffi::to_fmi3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Status {
-    /// fmi2OK
+    /// fmi2OK, fmi3OK
     Ok,
-    /// fmi2Warning
+    /// fmi2Warning, fmi3Warning
     Warning,
-    /// fmi2Discard
+    /// fmi2Discard, fmi3Discard
     Discard,
-    /// fmi2Error
+    /// fmi2Error, fmi3Error
     Error,
-    /// fmi2Fatal
+    /// fmi2Fatal, fmi3Fatal
     Fatal,
 }
 
 impl Status {
-    /// The C value.
-    pub const fn to_fmi2(self) -> fmi2Status {
-        match self {
-            Status::Ok => fmi2Status_fmi2OK,
-            Status::Warning => fmi2Status_fmi2Warning,
-            Status::Discard => fmi2Status_fmi2Discard,
-            Status::Error => fmi2Status_fmi2Error,
-            Status::Fatal => fmi2Status_fmi2Fatal,
-        }
-    }
-
     /// The category a message with this status goes to (FMI 2.0 section
     /// 2.4.4 suggests these names; a model declares them with
     /// [`log_categories!`](crate::log_categories)).

@@ -22,8 +22,10 @@
 //!
 //! # What the layer does, what the model does
 //! The layer checks the call sequence (FMI 2.0.4, section 3.2.3, in
-//! [`machine`](crate::machine)), the array sizes against the table, NULL
-//! pointers and non-finite states or times, and keeps the time. The model
+//! [`fmi2::machine`](crate::fmi2::machine); FMI 3.0 in
+//! [`fmi3::machine`](crate::fmi3::machine)), the array sizes against the
+//! table, NULL pointers and non-finite states or times, and keeps the
+//! time. The model
 //! only computes: its states, their derivatives, its outputs at the current
 //! time, states and inputs, and optionally event indicators, the event
 //! iteration and what happens after an integrator step.

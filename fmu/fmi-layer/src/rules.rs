@@ -5,7 +5,8 @@
 //! [`check_table`], which lists what is wrong with a table (duplicate
 //! names, illegal combinations, start values missing or forbidden,
 //! undeclared units, dependencies on variables that are not knowns,
-//! ranges, continuous states and their derivatives).
+//! ranges, continuous states and their derivatives). Both versions' XML
+//! are written from a table that passes them.
 
 use std::collections::{HashMap, HashSet};
 

@@ -2,12 +2,14 @@
 //! and the [`Values`] store that the layer keeps for every variable.
 
 use super::hooks::{ModelExchangeHooks, ModelExchangeInfo};
-use super::machine::Interface;
 use super::variables::{ModelInfo, ValueReference};
+use crate::interface::Interface;
 
 pub use super::values::{Scalar, StepError, Values};
 
-/// A model behind the generic FMI 2.0 Co-Simulation layer.
+/// A model behind the generic FMI layer: FMI 2.0 and FMI 3.0, Co-Simulation
+/// (and Model Exchange for a model that implements
+/// [`ModelExchange`](crate::model_exchange::ModelExchange)).
 ///
 /// The layer checks everything generic (call sequence, value references,
 /// causality and variability, NaN and infinities, min and max) before it

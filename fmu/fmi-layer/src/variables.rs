@@ -3,6 +3,10 @@
 //! A model declares its variables once, with [`define_variables!`](crate::define_variables); the value
 //! references, the getters and setters, the start values, the
 //! modelDescription.xml and the GUID are all derived from that table.
+//!
+//! The table speaks FMI 2.0 (its types, causalities, variabilities and
+//! value references from 0); the FMI 3.0 side maps it onto FMI 3.0's
+//! ([`fmi3::model_description`](crate::fmi3::model_description)).
 
 /// An FMI 2.0 value reference.
 pub type ValueReference = u32;

@@ -228,7 +228,7 @@ fn the_state_machine_follows_the_fmi3_states() {
     let log = rec.sink();
     let mut i = fmi_layer::fmi3::instance::Instance3::<Lag>::new(
         "s",
-        fmi_layer::machine::Interface::CoSimulation,
+        fmi_layer::interface::Interface::CoSimulation,
         log,
         false,
     )

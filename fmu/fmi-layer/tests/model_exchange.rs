@@ -10,7 +10,8 @@
 mod common;
 
 use common::*;
-use fmi_layer::model_description::{check_table, model_description_xml, model_description_xml_of};
+use fmi_layer::fmi2::model_description::{model_description_xml, model_description_xml_of};
+use fmi_layer::rules::check_table;
 use fmi_layer::testing::state_check::{Kind, check_call};
 
 /// The lag's time constant and the Euler step of these tests.
@@ -483,10 +484,10 @@ fn the_xml_with_model_exchange_passes_the_rules() {
 #[test]
 fn the_export_lists_are_the_standards() {
     assert_eq!(
-        fmi_layer::fmi2_functions(false),
-        fmi_layer::FMI2_FUNCTIONS.to_vec()
+        fmi_layer::fmi2::fmi2_functions(false),
+        fmi_layer::fmi2::FMI2_FUNCTIONS.to_vec()
     );
-    let all = fmi_layer::fmi2_functions(true);
+    let all = fmi_layer::fmi2::fmi2_functions(true);
     assert_eq!(all.len(), 44);
     let mut unique = all.clone();
     unique.sort();
@@ -494,11 +495,11 @@ fn the_export_lists_are_the_standards() {
     assert_eq!(unique.len(), 44);
     // Every Model Exchange function has its row in the call table, of the
     // Model Exchange interface.
-    for name in fmi_layer::FMI2_ME_FUNCTIONS {
+    for name in fmi_layer::fmi2::FMI2_ME_FUNCTIONS {
         let call = Call::all().find(|c| c.name() == name).expect(name);
         assert_eq!(
             call.serves(),
-            fmi_layer::machine::Serves::Only(Interface::ModelExchange)
+            fmi_layer::call_table::Serves::Only(Interface::ModelExchange)
         );
     }
 }

@@ -5,18 +5,21 @@
 use std::process::ExitCode;
 
 use controller::slave::ControllerSlave;
-use fmu::ModelPackage;
+use fmu::{CommittedXml, FmiVersion, ModelPackage};
 
 /// controller.fmu: the package `controller`, its generated XML and its
 /// documentation template in examples/controller, and the reference result
 /// every 10th step of 20 ms (0.2 s, two control periods): 601 rows over the
 /// 120 s default experiment, under the cross-check tools' 1,000 samples.
 pub const CONTROLLER: ModelPackage = ModelPackage {
+    fmi: FmiVersion::Fmi2,
     package: "controller",
     lib_name: "controller",
-    dir: Some("examples/controller"),
+    committed_xml: Some(CommittedXml {
+        dir: "examples/controller",
+        regenerate: "UPDATE_MODEL_DESCRIPTION=1 cargo test --release -p controller",
+    }),
     build_env: &[("CONTROLLER_FMI", "2")],
-    regenerate_xml: "UPDATE_MODEL_DESCRIPTION=1 cargo test --release -p controller",
     doc_template: include_str!("../../../examples/controller/documentation/index.html"),
     docs_dir: "examples/controller/documentation",
     record_every: 10,
@@ -30,7 +33,7 @@ fn main() -> ExitCode {
 mod tests {
     use super::*;
     use controller::table::MODEL_INFO;
-    use fmi_layer::model_description::model_description_xml;
+    use fmi_layer::fmi2::model_description::model_description_xml;
     use fmu::{docs, reference};
 
     #[test]
@@ -41,7 +44,7 @@ mod tests {
         assert!(
             committed == model_description_xml(&MODEL_INFO),
             "examples/controller/modelDescription.xml is stale: {}",
-            CONTROLLER.regenerate_xml
+            CONTROLLER.committed_xml.expect("committed").regenerate
         );
     }
 

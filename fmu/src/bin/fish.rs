@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 use fish::slave::{FishSlave, FishSlaveOf};
 use fish::table;
-use fmu::{ModelPackage, Options};
+use fmu::{CommittedXml, FmiVersion, ModelPackage, Options};
 
 /// fish.fmu: the root package's cdylib `libfish`, its generated XML at the
 /// repository root, the documentation template and files of
@@ -18,11 +18,14 @@ use fmu::{ModelPackage, Options};
 /// 0.05 s the start-up transient of the shaft power falls outside fmpy's
 /// tolerance band).
 pub const FISH: ModelPackage = ModelPackage {
+    fmi: FmiVersion::Fmi2,
     package: "fish-fmu",
     lib_name: "fish",
-    dir: Some("."),
+    committed_xml: Some(CommittedXml {
+        dir: ".",
+        regenerate: "UPDATE_MODEL_DESCRIPTION=1 cargo test --release --test model_description",
+    }),
     build_env: &[("FISH_TAIL_LINKS", "2"), ("FISH_FMI", "2")],
-    regenerate_xml: "UPDATE_MODEL_DESCRIPTION=1 cargo test --release --test model_description",
     doc_template: include_str!("../../documentation/index.html"),
     docs_dir: "fmu/documentation",
     record_every: 4,
@@ -33,7 +36,7 @@ pub const FISH: ModelPackage = ModelPackage {
 /// one is fish.fmu's).
 const fn with_links(build_env: &'static [(&'static str, &'static str)]) -> ModelPackage {
     ModelPackage {
-        dir: None,
+        committed_xml: None,
         build_env,
         ..FISH
     }
@@ -94,8 +97,8 @@ fn main() -> ExitCode {
 mod tests {
     use super::*;
     use fish::table::MODEL_INFO;
+    use fmi_layer::fmi2::model_description::model_description_xml_of;
     use fmi_layer::guid::guid_of;
-    use fmi_layer::model_description::model_description_xml_of;
     use fmu::reference::{self, Reference};
     use fmu::{Contents, docs, fmu_entries, platforms::PLATFORMS};
     use std::io::{Cursor, Read};
@@ -124,11 +127,15 @@ mod tests {
                 input_csv: "\"time\",\"tbf\"\n0,1\n30,1\n".into(),
             },
         };
+        let id = FISH.fmi.model_identifier(&MODEL_INFO);
         let libraries: Vec<_> = PLATFORMS
             .iter()
-            .map(|p| (p, format!("library for {}", p.folder).into_bytes()))
+            .map(|p| {
+                let data = format!("library for {}", p.folder).into_bytes();
+                (FISH.fmi.archive_path(p, id), data)
+            })
             .collect();
-        let entries = fmu_entries(&MODEL_INFO, &contents, libraries);
+        let entries = fmu_entries(id, &contents, libraries);
         let bytes = fmu::archive::zip_bytes(&entries).expect("zips");
         let mut zip = zip::ZipArchive::new(Cursor::new(bytes)).expect("readable");
         let names: Vec<String> = zip
@@ -170,7 +177,7 @@ mod tests {
         assert!(
             committed == model_description_xml_of::<FishSlave>(),
             "modelDescription.xml is stale: {}",
-            FISH.regenerate_xml
+            FISH.committed_xml.expect("committed").regenerate
         );
     }
 

@@ -1,7 +1,7 @@
 //! Packages fish_fmi3.fmu, the FMI 3.0 twin of fish.fmu: `cargo run
 //! --release -p fmu --bin fish_fmi3 [-- --platforms linux64]` writes
-//! `<target dir>/fmu/fish_fmi3.fmu` by the packager's FMI 3.0 road
-//! ([`fmu::fmi3::package_fmi3`]): the same crate, model and table as
+//! `<target dir>/fmu/fish_fmi3.fmu` by the packager's one road
+//! ([`fmu::package`]) in FMI 3.0: the same crate, model and table as
 //! fish.fmu, its cdylib built with `FISH_FMI=3` so that it exports the
 //! `fmi3*` functions. The modelIdentifier is `fish_fmi3`, not `fish3`, which
 //! would read as the fish with three tail links (`fish3links.fmu`).
@@ -9,39 +9,39 @@
 use std::process::ExitCode;
 
 use fish::slave::FishSlave;
-use fmu::ModelPackage;
-use fmu::fmi3::Fmi3Package;
+use fmu::{FmiVersion, ModelPackage};
 
 /// fish_fmi3.fmu: fish.fmu's package (`fish-fmu`, library `libfish`, two
-/// tail links, the reference result every 4th step), its own documentation.
-pub const FISH_FMI3: Fmi3Package = Fmi3Package {
-    model: ModelPackage {
-        package: "fish-fmu",
-        lib_name: "fish",
-        dir: None,
-        build_env: &[("FISH_TAIL_LINKS", "2")],
-        regenerate_xml: "",
-        doc_template: "",
-        docs_dir: "fmu/documentation_fmi3",
-        record_every: 4,
+/// tail links, the reference result every 4th step), its own
+/// documentation; its XML is generated only.
+pub const FISH_FMI3: ModelPackage = ModelPackage {
+    fmi: FmiVersion::Fmi3 {
+        model_identifier: "fish_fmi3",
     },
-    model_identifier: "fish_fmi3",
+    package: "fish-fmu",
+    lib_name: "fish",
+    committed_xml: None,
     build_env: &[("FISH_TAIL_LINKS", "2"), ("FISH_FMI", "3")],
     doc_template: include_str!("../../documentation_fmi3/index.html"),
+    docs_dir: "fmu/documentation_fmi3",
+    record_every: 4,
 };
 
 fn main() -> ExitCode {
-    fmu::fmi3::main_fmi3::<FishSlave>(&FISH_FMI3)
+    fmu::main::<FishSlave>(&FISH_FMI3)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi_layer::fmi3::model_description::model_description_fmi3_xml_of;
 
     #[test]
     fn the_fmi3_xml_names_the_fmi3_library_and_the_fmi2_guid() {
-        let xml = model_description_fmi3_xml_of::<FishSlave>(FISH_FMI3.model_identifier);
+        let id = FISH_FMI3.fmi.model_identifier(&fish::table::MODEL_INFO);
+        let xml = FISH_FMI3
+            .fmi
+            .model_description::<FishSlave>(id)
+            .expect("no event indicators");
         assert!(xml.contains("fmiVersion=\"3.0\""));
         assert!(xml.contains("modelIdentifier=\"fish_fmi3\""));
         let guid = fmi_layer::guid::guid_of::<FishSlave>();

@@ -2,7 +2,8 @@
 //! here, and nowhere else.
 //!
 //! Each function has the shape of the one it serves (`fmi3DoStep` is served
-//! by [`do_step`]) and the body of the FMI 2.0 side ([`crate::ffi`]): the
+//! by [`do_step`]) and the body of the FMI 2.0 side ([`crate::fmi2::ffi`]),
+//! with the C boundary both share (the core's `boundary` module): the
 //! panic boundary, the instance pointer checked (its tag differs from the
 //! FMI 2.0 one, so an FMI 2.0 instance is refused), the argument pointers
 //! turned into slices and strings (NULL with a count of 0 is an empty
@@ -25,14 +26,14 @@ use fmi_sys::fmi3::{
 
 use super::instance::{Instance3, Instantiate3Args};
 use super::machine::Call3;
-use crate::ffi::{
+use crate::boundary::{
     free_tagged, input, instantiate_guarded, list, lossy, new_tagged, output, slot_ok,
     store_tagged, string, tagged, with_tagged,
 };
+use crate::fmi2::snapshot::Snapshot;
+use crate::interface::Interface;
 use crate::logging::{LogSink, Status};
-use crate::machine::Interface;
 use crate::slave::Slave;
-use crate::snapshot::Snapshot;
 
 /// The tag at the start of every FMI 3.0 instance allocation.
 const INSTANCE_TAG: u64 = u64::from_le_bytes(*b"fmi3inst");

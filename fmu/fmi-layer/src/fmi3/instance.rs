@@ -47,12 +47,12 @@
 use std::ffi::CString;
 
 use super::machine::{Call3, State3};
-use crate::instance::Instance;
+use crate::fmi2::instance::Instance;
+use crate::fmi2::snapshot::Snapshot;
+use crate::interface::Interface;
 use crate::logging::{LogSink, Status};
-use crate::machine::Interface;
 use crate::model_exchange::{CompletedStep, EventUpdate, number_of_states};
 use crate::slave::Slave;
-use crate::snapshot::Snapshot;
 use crate::variables::{ValueReference, VarType};
 
 /// The FMI 3.0 name of a type of the table.

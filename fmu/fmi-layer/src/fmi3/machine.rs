@@ -13,9 +13,10 @@
 //! a Co-Simulation instance is refused `eventModeUsed` and
 //! `earlyReturnAllowed` does not change its steps (it never returns early).
 //!
-//! An FMI 3.0 instance is an FMI 2.0 [`Instance`](crate::instance::Instance)
-//! of the same model behind the FMI 3.0 names: its FMI 2.0 state
-//! ([`crate::machine::State`]) maps onto the FMI 3.0 one by
+//! An FMI 3.0 instance is an FMI 2.0
+//! [`Instance`](crate::fmi2::instance::Instance) of the same model behind
+//! the FMI 3.0 names: its FMI 2.0 state ([`crate::fmi2::machine::State`])
+//! maps onto the FMI 3.0 one by
 //! [`State3::of`] (StepComplete and StepFailed are Step Mode). This table
 //! is checked first; a function that does the work of an FMI 2.0 one then
 //! also passes that function's check, which for every function and state
@@ -29,7 +30,8 @@
 //! As in the FMI 2.0 table, fmi3FreeInstance and fmi3FreeFMUState are legal
 //! in the Fatal state so that the importer can give memory back.
 
-use crate::machine::{Serves, State};
+use crate::call_table::{Serves, call_table};
+use crate::fmi2::machine::State;
 
 /// An FMI 3.0 state an instance of this layer can be in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -167,7 +169,7 @@ pub enum Call3 {
     ActivateModelPartition,
 }
 
-crate::machine::call_table!(Call3, State3);
+call_table!(Call3, State3);
 
 /// A get of a variable: from Initialization Mode on.
 const GET: [bool; 8] = [N, Y, Y, Y, Y, Y, Y, N];
@@ -273,8 +275,8 @@ pub const TABLE: [(Call3, &str, Serves3, [bool; 8]); 71] = [
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::machine::Call;
-    use crate::machine::Interface;
+    use crate::fmi2::machine::Call;
+    use crate::interface::Interface;
 
     #[test]
     fn every_call_has_its_row_and_c_name() {

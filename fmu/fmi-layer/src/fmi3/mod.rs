@@ -5,11 +5,13 @@
 //! FMI 3.0 modelDescription.xml is derived from the same table
 //! ([`model_description::model_description_fmi3_xml_of`]).
 //!
-//! The work is the FMI 2.0 layer's: an FMI 3.0 instance
-//! ([`instance::Instance3`]) is an FMI 2.0 [`Instance`](crate::instance::Instance)
-//! of the same model behind the FMI 3.0 state machine ([`machine`]) and
-//! names, so the values, the steps, the Model Exchange evaluations and the
-//! FMU states are the FMI 2.0 archive's, bit for bit.
+//! The work is the FMI 2.0 side's ([`crate::fmi2`]): an FMI 3.0 instance
+//! ([`instance::Instance3`]) is an FMI 2.0
+//! [`Instance`](crate::fmi2::instance::Instance) of the same model behind
+//! the FMI 3.0 state machine ([`machine`]) and names, so the values, the
+//! steps, the Model Exchange evaluations and the FMU states are the FMI
+//! 2.0 archive's, bit for bit. What neither version owns (the table, the
+//! model's side, the GUID, logging, the C boundary) is the crate's core.
 //!
 //! Files: `machine.rs` the FMI 3.0 call table, `instance.rs` the safe
 //! instance, `ffi.rs` the C side (every raw pointer), `exports.rs` the

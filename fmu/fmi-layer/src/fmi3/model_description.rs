@@ -29,14 +29,16 @@
 
 use super::fmi3_vr;
 use super::instance::{fmi3_type_name, time_vr};
-use crate::guid::guid_of;
-use crate::model_description::{
-    XmlWriter, attr, bool_attr, is_initial_unknown_in, log_categories_and_default_experiment,
-    push_type_attrs, unit_definitions, used_units, variable_attrs,
+use crate::description::{
+    attr, bool_attr, generation_tool, log_categories_and_default_experiment, push_type_attrs,
+    unit_definitions, used_units, variable_attrs,
 };
+use crate::guid::guid_of;
 use crate::model_exchange::info_of;
+use crate::rules::is_initial_unknown_in;
 use crate::slave::Slave;
 use crate::variables::{Causality, ModelInfo, Start, ValueReference, Variable};
+use crate::xml::XmlWriter;
 
 fn list(vrs: &[ValueReference]) -> String {
     vrs.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
@@ -138,10 +140,7 @@ pub fn model_description_fmi3_xml_of<S: Slave>(model_identifier: &str) -> String
             attr("instantiationToken", guid_of::<S>()),
             attr("description", info.description),
             attr("version", info.version),
-            attr(
-                "generationTool",
-                crate::model_description::generation_tool(info),
-            ),
+            attr("generationTool", generation_tool(info)),
             attr("variableNamingConvention", "flat"),
         ],
     );

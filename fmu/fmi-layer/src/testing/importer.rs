@@ -1,5 +1,5 @@
-//! An importer for tests: a thin, safe wrapper over the layer's generic C
-//! functions ([`ffi`]`::*::<S>`, the same functions every
+//! An FMI 2.0 importer for tests: a thin, safe wrapper over the layer's
+//! generic C functions ([`ffi`]`::*::<S>`, the same functions every
 //! model's `fmi2*` exports call), with a logger that records what it
 //! receives. The layer's own tests, the fish's and the controller's use it.
 //!
@@ -19,7 +19,7 @@ use std::sync::{Mutex, PoisonError};
 use fmi_sys::fmi2::*;
 
 use super::state_check::Serialized;
-use crate::ffi;
+use crate::fmi2::ffi;
 use crate::guid::guid_of;
 use crate::slave::Slave;
 use crate::variables::{Causality, VarType};

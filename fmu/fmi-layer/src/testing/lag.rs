@@ -28,7 +28,7 @@
 //! d(ky)/dy = k, d(y)/dy = 1 and every other partial 0 (the knowns are u,
 //! and in Model Exchange the state y).
 
-use crate::machine::Interface;
+use crate::interface::Interface;
 use crate::model_exchange::{ModelExchange, ModelExchangeHooks};
 use crate::slave::{Slave, StepError, Values};
 use crate::variables::{

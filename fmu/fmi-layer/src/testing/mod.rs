@@ -7,8 +7,8 @@
 //! - [`recorder`]: a log sink that records messages;
 //! - [`callbacks`](mod@callbacks): the importer's `fmi2CallbackFunctions`
 //!   around a test logger;
-//! - [`importer`]: an importer over the layer's generic C functions, with a
-//!   logger that records what it receives;
+//! - [`importer`]: an FMI 2.0 importer over the layer's generic C
+//!   functions, with a logger that records what it receives;
 //! - [`state_check`]: the check that a failed call never half-updates the
 //!   state, which the fuzz driver and the hardening tests share;
 //! - [`floats`]: the neighbours of a double, for values just outside a

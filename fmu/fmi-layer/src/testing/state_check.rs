@@ -8,9 +8,9 @@
 
 use fmi_sys::fmi2::{fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error, fmi2Status_fmi2OK};
 
-use crate::machine::State;
+use crate::fmi2::machine::State;
+use crate::fmi2::snapshot::HEADER_LEN;
 use crate::slave::Slave;
-use crate::snapshot::HEADER_LEN;
 use crate::variables::VarType;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
@@ -129,7 +129,7 @@ pub fn fix_crc(b: &mut [u8]) {
 /// Offset in a serialized state of `S` of the value of Real variable `vr`:
 /// after the header, the state and step-status bytes, three times, two
 /// optional times (flag + f64 each) and the variable count come the values
-/// in value-reference order (see [`snapshot`](crate::snapshot)). Strings
+/// in value-reference order (see [`snapshot`](crate::fmi2::snapshot)). Strings
 /// have no fixed size, so a variable after a String has no fixed offset.
 pub fn real_offset<S: Slave>(vr: u32) -> usize {
     let mut at = HEADER_LEN + 2 + 3 * 8 + 2 * 9 + 4;

@@ -7,9 +7,10 @@
 pub use std::ffi::{CStr, CString, c_char};
 pub use std::ptr;
 
-pub use fmi_layer::ffi;
+pub use fmi_layer::fmi2::ffi;
+pub use fmi_layer::fmi2::machine::{Call, State};
 pub use fmi_layer::guid::{guid, guid_of};
-pub use fmi_layer::machine::{Call, Interface, State};
+pub use fmi_layer::interface::Interface;
 pub use fmi_layer::testing::importer::{Env, Inst, Msg, callbacks, lossy, run_bits};
 pub use fmi_layer::testing::{CsOnlyLag, LAG_INFO, Lag, LagVar, lag_exact};
 pub use fmi_sys::fmi2::*;

@@ -41,10 +41,10 @@
 //! checksum are ignored, because FMI 2.0 lets the buffer given to
 //! fmi2SerializeFMUstate be larger than the size the FMU asked for.
 
-use super::logging::Status;
 use super::machine::State;
-use super::slave::{Slave, Values};
-use super::variables::{Causality, ModelInfo, VarType, Variable};
+use crate::logging::Status;
+use crate::slave::{Slave, Values};
+use crate::variables::{Causality, ModelInfo, VarType, Variable};
 
 /// The first 8 bytes of a serialized FMU state.
 pub const MAGIC: [u8; 8] = *b"FMI2SNAP";

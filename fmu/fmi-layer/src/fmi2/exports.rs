@@ -1,7 +1,7 @@
 //! The C ABI: the 34 common and Co-Simulation functions of FMI 2.0, and
 //! for a model that offers Model Exchange the 10 Model Exchange ones too,
-//! each a one-line call into [`crate::ffi`] with the model type, generated
-//! for a model by [`export_fmi2!`](crate::export_fmi2).
+//! each a one-line call into [`crate::fmi2::ffi`] with the model type,
+//! generated for a model by [`export_fmi2!`](crate::export_fmi2).
 //!
 //! A model crate (a `cdylib`) exports itself with one line, in a module of
 //! its own:
@@ -19,7 +19,7 @@
 //! the first refuses a model that sets
 //! [`Slave::MODEL_EXCHANGE`](crate::slave::Slave::MODEL_EXCHANGE), the
 //! second one that does not, so the library always exports what the XML
-//! of [`model_description_xml_of`](crate::model_description::model_description_xml_of)
+//! of [`model_description_xml_of`](crate::fmi2::model_description::model_description_xml_of)
 //! declares.
 //!
 //! Each function is checked against the standard's own typedef
@@ -54,7 +54,7 @@ macro_rules! export_fmi2 {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
             // SAFETY: the importer upholds fmi2EnterEventMode's contract.
-            unsafe { $crate::ffi::enter_event_mode::<$model>(c) }
+            unsafe { $crate::fmi2::ffi::enter_event_mode::<$model>(c) }
         }
 
         #[unsafe(no_mangle)]
@@ -64,14 +64,14 @@ macro_rules! export_fmi2 {
             fmi2eventInfo: *mut fmi2EventInfo,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2NewDiscreteStates's contract.
-            unsafe { $crate::ffi::new_discrete_states::<$model>(c, fmi2eventInfo) }
+            unsafe { $crate::fmi2::ffi::new_discrete_states::<$model>(c, fmi2eventInfo) }
         }
 
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
             // SAFETY: the importer upholds fmi2EnterContinuousTimeMode's contract.
-            unsafe { $crate::ffi::enter_continuous_time_mode::<$model>(c) }
+            unsafe { $crate::fmi2::ffi::enter_continuous_time_mode::<$model>(c) }
         }
 
         #[unsafe(no_mangle)]
@@ -84,7 +84,7 @@ macro_rules! export_fmi2 {
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2CompletedIntegratorStep's contract.
             unsafe {
-                $crate::ffi::completed_integrator_step::<$model>(
+                $crate::fmi2::ffi::completed_integrator_step::<$model>(
                     c,
                     noSetFMUStatePriorToCurrentPoint,
                     enterEventMode,
@@ -97,7 +97,7 @@ macro_rules! export_fmi2 {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
             // SAFETY: the importer upholds fmi2SetTime's contract.
-            unsafe { $crate::ffi::set_time::<$model>(c, time) }
+            unsafe { $crate::fmi2::ffi::set_time::<$model>(c, time) }
         }
 
         #[unsafe(no_mangle)]
@@ -108,7 +108,7 @@ macro_rules! export_fmi2 {
             nx: usize,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2SetContinuousStates's contract.
-            unsafe { $crate::ffi::set_continuous_states::<$model>(c, x, nx) }
+            unsafe { $crate::fmi2::ffi::set_continuous_states::<$model>(c, x, nx) }
         }
 
         #[unsafe(no_mangle)]
@@ -119,7 +119,7 @@ macro_rules! export_fmi2 {
             nx: usize,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetDerivatives's contract.
-            unsafe { $crate::ffi::get_derivatives::<$model>(c, derivatives, nx) }
+            unsafe { $crate::fmi2::ffi::get_derivatives::<$model>(c, derivatives, nx) }
         }
 
         #[unsafe(no_mangle)]
@@ -130,7 +130,7 @@ macro_rules! export_fmi2 {
             ni: usize,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetEventIndicators's contract.
-            unsafe { $crate::ffi::get_event_indicators::<$model>(c, eventIndicators, ni) }
+            unsafe { $crate::fmi2::ffi::get_event_indicators::<$model>(c, eventIndicators, ni) }
         }
 
         #[unsafe(no_mangle)]
@@ -141,7 +141,7 @@ macro_rules! export_fmi2 {
             nx: usize,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetContinuousStates's contract.
-            unsafe { $crate::ffi::get_continuous_states::<$model>(c, x, nx) }
+            unsafe { $crate::fmi2::ffi::get_continuous_states::<$model>(c, x, nx) }
         }
 
         #[unsafe(no_mangle)]
@@ -152,7 +152,7 @@ macro_rules! export_fmi2 {
             nx: usize,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetNominalsOfContinuousStates's contract.
-            unsafe { $crate::ffi::get_nominals_of_continuous_states::<$model>(c, x_nominal, nx) }
+            unsafe { $crate::fmi2::ffi::get_nominals_of_continuous_states::<$model>(c, x_nominal, nx) }
         }
         // END MODEL EXCHANGE EXPORTS
 
@@ -176,14 +176,14 @@ macro_rules! export_fmi2 {
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
-            $crate::ffi::get_types_platform()
+            $crate::fmi2::ffi::get_types_platform()
         }
 
         /// Returns "2.0".
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2GetVersion() -> *const ::std::ffi::c_char {
-            $crate::ffi::get_version()
+            $crate::fmi2::ffi::get_version()
         }
 
         #[unsafe(no_mangle)]
@@ -196,7 +196,7 @@ macro_rules! export_fmi2 {
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2SetDebugLogging's contract.
             unsafe {
-                $crate::ffi::set_debug_logging::<$model>(c, loggingOn, nCategories, categories)
+                $crate::fmi2::ffi::set_debug_logging::<$model>(c, loggingOn, nCategories, categories)
             }
         }
 
@@ -213,7 +213,7 @@ macro_rules! export_fmi2 {
         ) -> fmi2Component {
             // SAFETY: the importer upholds fmi2Instantiate's contract.
             unsafe {
-                $crate::ffi::instantiate::<$model>(
+                $crate::fmi2::ffi::instantiate::<$model>(
                     instanceName,
                     fmuType,
                     fmuGUID,
@@ -229,7 +229,7 @@ macro_rules! export_fmi2 {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
             // SAFETY: the importer upholds fmi2FreeInstance's contract.
-            unsafe { $crate::ffi::free_instance::<$model>(c) }
+            unsafe { $crate::fmi2::ffi::free_instance::<$model>(c) }
         }
 
         #[unsafe(no_mangle)]
@@ -244,7 +244,7 @@ macro_rules! export_fmi2 {
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2SetupExperiment's contract.
             unsafe {
-                $crate::ffi::setup_experiment::<$model>(
+                $crate::fmi2::ffi::setup_experiment::<$model>(
                     c,
                     toleranceDefined,
                     tolerance,
@@ -259,28 +259,28 @@ macro_rules! export_fmi2 {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
             // SAFETY: the importer upholds fmi2EnterInitializationMode's contract.
-            unsafe { $crate::ffi::enter_initialization_mode::<$model>(c) }
+            unsafe { $crate::fmi2::ffi::enter_initialization_mode::<$model>(c) }
         }
 
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
             // SAFETY: the importer upholds fmi2ExitInitializationMode's contract.
-            unsafe { $crate::ffi::exit_initialization_mode::<$model>(c) }
+            unsafe { $crate::fmi2::ffi::exit_initialization_mode::<$model>(c) }
         }
 
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
             // SAFETY: the importer upholds fmi2Terminate's contract.
-            unsafe { $crate::ffi::terminate::<$model>(c) }
+            unsafe { $crate::fmi2::ffi::terminate::<$model>(c) }
         }
 
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
             // SAFETY: the importer upholds fmi2Reset's contract.
-            unsafe { $crate::ffi::reset::<$model>(c) }
+            unsafe { $crate::fmi2::ffi::reset::<$model>(c) }
         }
 
         #[unsafe(no_mangle)]
@@ -292,7 +292,7 @@ macro_rules! export_fmi2 {
             value: *mut fmi2Real,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetReal's contract.
-            unsafe { $crate::ffi::get_real::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::fmi2::ffi::get_real::<$model>(c, vr, nvr, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -304,7 +304,7 @@ macro_rules! export_fmi2 {
             value: *mut fmi2Integer,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetInteger's contract.
-            unsafe { $crate::ffi::get_integer::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::fmi2::ffi::get_integer::<$model>(c, vr, nvr, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -316,7 +316,7 @@ macro_rules! export_fmi2 {
             value: *mut fmi2Boolean,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetBoolean's contract.
-            unsafe { $crate::ffi::get_boolean::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::fmi2::ffi::get_boolean::<$model>(c, vr, nvr, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -328,7 +328,7 @@ macro_rules! export_fmi2 {
             value: *mut fmi2String,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetString's contract.
-            unsafe { $crate::ffi::get_string::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::fmi2::ffi::get_string::<$model>(c, vr, nvr, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -340,7 +340,7 @@ macro_rules! export_fmi2 {
             value: *const fmi2Real,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2SetReal's contract.
-            unsafe { $crate::ffi::set_real::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::fmi2::ffi::set_real::<$model>(c, vr, nvr, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -352,7 +352,7 @@ macro_rules! export_fmi2 {
             value: *const fmi2Integer,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2SetInteger's contract.
-            unsafe { $crate::ffi::set_integer::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::fmi2::ffi::set_integer::<$model>(c, vr, nvr, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -364,7 +364,7 @@ macro_rules! export_fmi2 {
             value: *const fmi2Boolean,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2SetBoolean's contract.
-            unsafe { $crate::ffi::set_boolean::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::fmi2::ffi::set_boolean::<$model>(c, vr, nvr, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -376,7 +376,7 @@ macro_rules! export_fmi2 {
             value: *const fmi2String,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2SetString's contract.
-            unsafe { $crate::ffi::set_string::<$model>(c, vr, nvr, value) }
+            unsafe { $crate::fmi2::ffi::set_string::<$model>(c, vr, nvr, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -386,7 +386,7 @@ macro_rules! export_fmi2 {
             FMUstate: *mut fmi2FMUstate,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetFMUstate's contract.
-            unsafe { $crate::ffi::get_fmu_state::<$model>(c, FMUstate) }
+            unsafe { $crate::fmi2::ffi::get_fmu_state::<$model>(c, FMUstate) }
         }
 
         #[unsafe(no_mangle)]
@@ -396,7 +396,7 @@ macro_rules! export_fmi2 {
             FMUstate: fmi2FMUstate,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2SetFMUstate's contract.
-            unsafe { $crate::ffi::set_fmu_state::<$model>(c, FMUstate) }
+            unsafe { $crate::fmi2::ffi::set_fmu_state::<$model>(c, FMUstate) }
         }
 
         #[unsafe(no_mangle)]
@@ -406,7 +406,7 @@ macro_rules! export_fmi2 {
             FMUstate: *mut fmi2FMUstate,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2FreeFMUstate's contract.
-            unsafe { $crate::ffi::free_fmu_state::<$model>(c, FMUstate) }
+            unsafe { $crate::fmi2::ffi::free_fmu_state::<$model>(c, FMUstate) }
         }
 
         #[unsafe(no_mangle)]
@@ -417,7 +417,7 @@ macro_rules! export_fmi2 {
             size: *mut usize,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2SerializedFMUstateSize's contract.
-            unsafe { $crate::ffi::serialized_fmu_state_size::<$model>(c, FMUstate, size) }
+            unsafe { $crate::fmi2::ffi::serialized_fmu_state_size::<$model>(c, FMUstate, size) }
         }
 
         #[unsafe(no_mangle)]
@@ -430,7 +430,7 @@ macro_rules! export_fmi2 {
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2SerializeFMUstate's contract.
             unsafe {
-                $crate::ffi::serialize_fmu_state::<$model>(c, FMUstate, serializedState, size)
+                $crate::fmi2::ffi::serialize_fmu_state::<$model>(c, FMUstate, serializedState, size)
             }
         }
 
@@ -444,7 +444,7 @@ macro_rules! export_fmi2 {
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2DeSerializeFMUstate's contract.
             unsafe {
-                $crate::ffi::deserialize_fmu_state::<$model>(c, serializedState, size, FMUstate)
+                $crate::fmi2::ffi::deserialize_fmu_state::<$model>(c, serializedState, size, FMUstate)
             }
         }
 
@@ -461,7 +461,7 @@ macro_rules! export_fmi2 {
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetDirectionalDerivative's contract.
             unsafe {
-                $crate::ffi::get_directional_derivative::<$model>(
+                $crate::fmi2::ffi::get_directional_derivative::<$model>(
                     c,
                     vUnknown_ref,
                     nUnknown,
@@ -483,7 +483,7 @@ macro_rules! export_fmi2 {
             value: *const fmi2Real,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2SetRealInputDerivatives's contract.
-            unsafe { $crate::ffi::set_real_input_derivatives::<$model>(c, vr, nvr, order, value) }
+            unsafe { $crate::fmi2::ffi::set_real_input_derivatives::<$model>(c, vr, nvr, order, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -496,7 +496,7 @@ macro_rules! export_fmi2 {
             value: *mut fmi2Real,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetRealOutputDerivatives's contract.
-            unsafe { $crate::ffi::get_real_output_derivatives::<$model>(c, vr, nvr, order, value) }
+            unsafe { $crate::fmi2::ffi::get_real_output_derivatives::<$model>(c, vr, nvr, order, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -509,7 +509,7 @@ macro_rules! export_fmi2 {
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2DoStep's contract.
             unsafe {
-                $crate::ffi::do_step::<$model>(
+                $crate::fmi2::ffi::do_step::<$model>(
                     c,
                     currentCommunicationPoint,
                     communicationStepSize,
@@ -522,7 +522,7 @@ macro_rules! export_fmi2 {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
             // SAFETY: the importer upholds fmi2CancelStep's contract.
-            unsafe { $crate::ffi::cancel_step::<$model>(c) }
+            unsafe { $crate::fmi2::ffi::cancel_step::<$model>(c) }
         }
 
         #[unsafe(no_mangle)]
@@ -533,7 +533,7 @@ macro_rules! export_fmi2 {
             value: *mut fmi2Status,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetStatus's contract.
-            unsafe { $crate::ffi::get_status::<$model>(c, s, value) }
+            unsafe { $crate::fmi2::ffi::get_status::<$model>(c, s, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -544,7 +544,7 @@ macro_rules! export_fmi2 {
             value: *mut fmi2Real,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetRealStatus's contract.
-            unsafe { $crate::ffi::get_real_status::<$model>(c, s, value) }
+            unsafe { $crate::fmi2::ffi::get_real_status::<$model>(c, s, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -555,7 +555,7 @@ macro_rules! export_fmi2 {
             value: *mut fmi2Integer,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetIntegerStatus's contract.
-            unsafe { $crate::ffi::get_integer_status::<$model>(c, s, value) }
+            unsafe { $crate::fmi2::ffi::get_integer_status::<$model>(c, s, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -566,7 +566,7 @@ macro_rules! export_fmi2 {
             value: *mut fmi2Boolean,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetBooleanStatus's contract.
-            unsafe { $crate::ffi::get_boolean_status::<$model>(c, s, value) }
+            unsafe { $crate::fmi2::ffi::get_boolean_status::<$model>(c, s, value) }
         }
 
         #[unsafe(no_mangle)]
@@ -577,7 +577,7 @@ macro_rules! export_fmi2 {
             value: *mut fmi2String,
         ) -> fmi2Status {
             // SAFETY: the importer upholds fmi2GetStringStatus's contract.
-            unsafe { $crate::ffi::get_string_status::<$model>(c, s, value) }
+            unsafe { $crate::fmi2::ffi::get_string_status::<$model>(c, s, value) }
         }
 
         // Every export has the type of the standard's typedef for it.

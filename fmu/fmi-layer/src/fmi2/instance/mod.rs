@@ -77,13 +77,14 @@ use fmi_sys::fmi2::{
     fmi2Type_fmi2CoSimulation, fmi2Type_fmi2ModelExchange,
 };
 
-use super::guid::guid_of;
-use super::logging::{CALLS, LogSink, Logger, Status, c_string};
-use super::machine::{Call, Interface, State};
-use super::model_exchange::{CompletedStep, EventUpdate, ModelExchangeHooks, number_of_states};
-use super::slave::{Slave, StepError, Values};
+use super::machine::{Call, State};
 use super::snapshot::{Snapshot, guid_hash};
-use super::variables::{Causality, Initial, ValueReference, VarType, Variability, Variable};
+use crate::guid::guid_of;
+use crate::interface::Interface;
+use crate::logging::{CALLS, LogSink, Logger, Status, c_string};
+use crate::model_exchange::{CompletedStep, EventUpdate, ModelExchangeHooks, number_of_states};
+use crate::slave::{Slave, StepError, Values};
+use crate::variables::{Causality, Initial, ValueReference, VarType, Variability, Variable};
 
 mod co_simulation;
 mod fmi3;

@@ -172,7 +172,7 @@ macro_rules! status_call {
 
 status_call!(
     /// fmi2GetStatus.
-    get_status, GetStatus, get_status, fmi2Status, Status::to_fmi2
+    get_status, GetStatus, get_status, fmi2Status, to_fmi2
 );
 status_call!(
     /// fmi2GetRealStatus.

@@ -34,6 +34,9 @@
 //! Model Exchange call that returns fmi2Discard (a state outside the
 //! model's domain) leaves the state as it is.
 
+use crate::call_table::{Serves, call_table};
+use crate::interface::Interface;
+
 /// The state of an instance (FMI 2.0, sections 3.2.3 and 4.2.4).
 ///
 /// The two Model Exchange states come last so that the index of every
@@ -103,35 +106,6 @@ impl State {
     }
 }
 
-/// The interface of an instance (the fmuType of fmi2Instantiate).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Interface {
-    /// fmi2CoSimulation.
-    CoSimulation,
-    /// fmi2ModelExchange.
-    ModelExchange,
-}
-
-impl Interface {
-    /// The standard's name of the interface, for messages.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Interface::CoSimulation => "Co-Simulation",
-            Interface::ModelExchange => "Model Exchange",
-        }
-    }
-}
-
-/// Which instances a function serves.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Serves {
-    /// Both interfaces (the common functions of FMI 2.0 chapter 2).
-    Both,
-    /// Instances of one interface only (Co-Simulation: FMI 2.0 chapter 4;
-    /// Model Exchange: chapter 3).
-    Only(Interface),
-}
-
 /// Every FMI 2.0 function that takes an instance (the common, the
 /// Co-Simulation and the Model Exchange ones). fmi2GetTypesPlatform,
 /// fmi2GetVersion and fmi2Instantiate take none and are legal at any time.
@@ -180,73 +154,6 @@ pub enum Call {
     GetContinuousStates,
     GetNominalsOfContinuousStates,
 }
-
-/// The methods of a call enum `$call` over the `TABLE` of its module (one
-/// row a call, in the order of the discriminants: the C name, the
-/// interface it serves, its column of `$state`s), the constants its rows
-/// are written with (`Y`, `N`, `BOTH`, `CS`, `ME`), and the check, when the
-/// crate compiles, that row i is the call with discriminant i. The FMI 2.0
-/// ([`Call`]) and FMI 3.0 ([`Call3`](crate::fmi3::machine::Call3)) tables
-/// share it.
-macro_rules! call_table {
-    ($call:ident, $state:ident) => {
-        impl $call {
-            /// The C name of the function, for messages.
-            pub const fn name(self) -> &'static str {
-                TABLE[self as usize].1
-            }
-
-            /// Which instances the function serves.
-            pub const fn serves(self) -> $crate::machine::Serves {
-                TABLE[self as usize].2
-            }
-
-            /// Whether the function serves instances of `interface`.
-            pub const fn serves_interface(self, interface: $crate::machine::Interface) -> bool {
-                match self.serves() {
-                    $crate::machine::Serves::Both => true,
-                    $crate::machine::Serves::Only(i) => i as u8 == interface as u8,
-                }
-            }
-
-            /// Whether this call is legal in `state` (the table's column; see
-            #[doc = concat!("[`", stringify!($call), "::legal`]")]
-            /// for an instance of a given interface).
-            pub const fn allowed_in(self, state: $state) -> bool {
-                TABLE[self as usize].3[state.index()]
-            }
-
-            /// Whether this call is legal on an instance of `interface` in `state`.
-            pub const fn legal(self, interface: $crate::machine::Interface, state: $state) -> bool {
-                self.serves_interface(interface) && self.allowed_in(state)
-            }
-
-            /// Every call, in the row order of [`TABLE`].
-            pub fn all() -> impl Iterator<Item = $call> {
-                TABLE.iter().map(|row| row.0)
-            }
-        }
-
-        const Y: bool = true;
-        const N: bool = false;
-        const BOTH: $crate::machine::Serves = $crate::machine::Serves::Both;
-        const CS: $crate::machine::Serves =
-            $crate::machine::Serves::Only($crate::machine::Interface::CoSimulation);
-        const ME: $crate::machine::Serves =
-            $crate::machine::Serves::Only($crate::machine::Interface::ModelExchange);
-
-        // Row i of the table is the call with discriminant i, so that
-        // `name` and `allowed_in` can index it; checked when the crate compiles.
-        const _: () = {
-            let mut i = 0;
-            while i < TABLE.len() {
-                assert!(TABLE[i].0 as usize == i, "TABLE rows out of order");
-                i += 1;
-            }
-        };
-    };
-}
-pub(crate) use call_table;
 
 call_table!(Call, State);
 

@@ -1,5 +1,6 @@
-//! The C side of the generic layer: every raw pointer of the FMI 2.0 API is
-//! handled here, and nowhere else.
+//! The C side of FMI 2.0: every raw pointer of the FMI 2.0 API is handled
+//! here (and in the C boundary the layer's core shares with FMI 3.0, its
+//! `boundary` module), and nowhere else.
 //!
 //! Each function has the shape of the one it serves (`fmi2DoStep` is served
 //! by [`do_step`]) and the same body: a panic boundary
@@ -31,34 +32,48 @@
 //! # Files
 //! The functions are split by interface: `common.rs`, `get_set.rs`,
 //! `fmu_states.rs`, `co_simulation.rs` and `model_exchange.rs`, all
-//! re-exported here; this file
-//! holds what they share (the pointer checks, the tags, the boundary);
-//! `tagged.rs` the tagged allocations and the panic boundary that the
-//! FMI 3.0 side ([`crate::fmi3::ffi`]) uses as well.
+//! re-exported here; this file holds what they share (the FMI 2.0 tags,
+//! the importer's logger, the instance lookup). The tagged allocations,
+//! the panic boundary and the pointer checks are the ones the FMI 3.0 side
+//! uses too (the core's `boundary` module).
 
-use std::any::Any;
 use std::ffi::{CStr, c_char};
-use std::fmt::Debug;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
 
 use fmi_sys::fmi2::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component,
     fmi2ComponentEnvironment, fmi2FMUstate, fmi2False, fmi2Integer, fmi2Real, fmi2Status,
-    fmi2StatusKind, fmi2String, fmi2True, fmi2Type, fmi2TypesPlatform, fmi2ValueReference,
-    fmi2Version,
+    fmi2Status_fmi2Discard, fmi2Status_fmi2Error, fmi2Status_fmi2Fatal, fmi2Status_fmi2OK,
+    fmi2Status_fmi2Warning, fmi2StatusKind, fmi2String, fmi2True, fmi2Type, fmi2TypesPlatform,
+    fmi2ValueReference, fmi2Version,
 };
 
 use super::instance::{Instance, InstantiateArgs};
-use super::logging::{LogSink, Logger, Status};
 use super::machine::Call;
-use super::slave::Slave;
 use super::snapshot::Snapshot;
+use crate::boundary::{
+    free_tagged, input, instantiate_guarded, list, lossy, new_tagged, output, slot_ok,
+    store_tagged, string, tagged, with_tagged,
+};
+use crate::logging::{LogSink, Logger, Status};
+use crate::slave::Slave;
 
 /// The tag at the start of every instance allocation.
 const INSTANCE_TAG: u64 = u64::from_le_bytes(*b"fmi2inst");
 /// The tag at the start of every FMU-state allocation.
 const STATE_TAG: u64 = u64::from_le_bytes(*b"fmi2stat");
+
+/// The FMI 2.0 value of a status.
+pub const fn to_fmi2(s: Status) -> fmi2Status {
+    match s {
+        Status::Ok => fmi2Status_fmi2OK,
+        Status::Warning => fmi2Status_fmi2Warning,
+        Status::Discard => fmi2Status_fmi2Discard,
+        Status::Error => fmi2Status_fmi2Error,
+        Status::Fatal => fmi2Status_fmi2Fatal,
+    }
+}
 
 /// The importer's logger and its componentEnvironment.
 #[derive(Clone, Copy)]
@@ -83,23 +98,13 @@ impl LogSink for CLogger {
                 logger(
                     self.environment,
                     instance_name.as_ptr(),
-                    status.to_fmi2(),
+                    to_fmi2(status),
                     category.as_ptr(),
                     c"%s".as_ptr(),
                     message.as_ptr(),
                 )
             }
         }
-    }
-}
-
-pub(crate) fn panic_message(payload: &(dyn Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "a panic with a non-string payload".to_string()
     }
 }
 
@@ -123,72 +128,6 @@ unsafe fn fmu_state<'a, S: Slave>(s: fmi2FMUstate) -> Option<&'a mut Snapshot<S>
     unsafe { tagged(s, STATE_TAG) }
 }
 
-/// Whether `n` elements of `T` can be addressed.
-fn fits<T>(n: usize) -> bool {
-    n.checked_mul(size_of::<T>())
-        .is_some_and(|bytes| bytes <= isize::MAX as usize)
-}
-
-/// `n` elements at `p` as a slice: empty when `n` is 0 (whatever `p`),
-/// `None` when `p` is NULL or misaligned.
-///
-/// # Safety
-/// If `p` is not NULL it points to `n` initialised elements that stay valid
-/// and unmodified during the call.
-pub(crate) unsafe fn input<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        return Some(&[]);
-    }
-    if p.is_null() || !p.is_aligned() || !fits::<T>(n) {
-        return None;
-    }
-    // SAFETY: per the contract, non-NULL, aligned and in bounds.
-    Some(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// `n` writable elements at `p`, like [`input`].
-///
-/// # Safety
-/// If `p` is not NULL it points to `n` elements, writable during the call and
-/// not otherwise referenced.
-pub(crate) unsafe fn output<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        return Some(&mut []);
-    }
-    if p.is_null() || !p.is_aligned() || !fits::<T>(n) {
-        return None;
-    }
-    // SAFETY: per the contract, non-NULL, aligned, in bounds and unaliased.
-    Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// A C string, `None` when NULL.
-///
-/// # Safety
-/// If `p` is not NULL it points to a NUL-terminated string valid during the call.
-pub(crate) unsafe fn string<'a>(p: *const c_char) -> Option<&'a CStr> {
-    if p.is_null() {
-        None
-    } else {
-        // SAFETY: per the contract.
-        Some(unsafe { CStr::from_ptr(p) })
-    }
-}
-
-/// A C string as text (invalid UTF-8 replaced), `None` when NULL.
-///
-/// # Safety
-/// As for [`string`].
-pub(crate) unsafe fn lossy<'a>(p: *const c_char) -> Option<std::borrow::Cow<'a, str>> {
-    // SAFETY: per this function's contract.
-    unsafe { string(p) }.map(CStr::to_string_lossy)
-}
-
-/// Formats a slice for a call trace (NULL when absent).
-pub(crate) fn list<T: Debug>(xs: Option<&[T]>) -> String {
-    xs.map_or("NULL".to_string(), |xs| format!("{xs:?}"))
-}
-
 /// The panic boundary and instance lookup shared by every call that takes
 /// an instance ([`with_tagged`]): a NULL or foreign instance is fmi2Error,
 /// a panic fmi2Fatal.
@@ -202,7 +141,8 @@ unsafe fn with_instance<S: Slave>(
 ) -> fmi2Status {
     let fatal = |i: &mut Instance<S>, message: &str| i.fatal(call, message);
     // SAFETY: per this function's contract.
-    unsafe { with_tagged(c, INSTANCE_TAG, f, fatal) }.to_fmi2()
+    let status = unsafe { with_tagged(c, INSTANCE_TAG, f, fatal) };
+    to_fmi2(status)
 }
 
 fn flag(b: fmi2Boolean) -> bool {
@@ -241,11 +181,6 @@ mod common;
 mod fmu_states;
 mod get_set;
 mod model_exchange;
-mod tagged;
-
-pub(crate) use tagged::{
-    free_tagged, instantiate_guarded, new_tagged, slot_ok, store_tagged, tagged, with_tagged,
-};
 
 pub use co_simulation::*;
 pub use common::*;
