@@ -2,7 +2,7 @@
 <fmiModelDescription
     fmiVersion="2.0"
     modelName="fish"
-    guid="{d5dd0f0f-347b-8a53-9dd7-0f7437967a1a}"
+    guid="{864dd9ce-6e55-8c88-9539-d6463ace6d55}"
     description="Carangiform robotic fish: Fossen 6-DOF head, Kane 2-link tail, Lighthill reactive forces, DC servos"
     version="0.1.0"
     generationTool="fmi-layer 0.1.0"
@@ -269,7 +269,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="internal_step" valueReference="37" description="Internal RK4 step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="internal_step" valueReference="37" description="Step of the fixed-step RK4 integrator, used when tolerance = 0 (the reference setting: tolerance 0, internal_step 1 ms)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-6" max="0.05" start="0.001"/>
     </ScalarVariable>
     <!-- index 39 -->
@@ -381,12 +381,12 @@
       <Real unit="kg.m2" min="0" max="1" start="0.003"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="tolerance" valueReference="65" description="Relative tolerance of the adaptive Dormand-Prince 5(4) integrator; 0 selects fixed-step RK4 on the internal_step grid" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="0.01" start="0"/>
+    <ScalarVariable name="tolerance" valueReference="65" description="Relative tolerance of the adaptive Dormand-Prince 5(4) integrator (the default; its steps end on the servos' switches); 0 selects fixed-step RK4 on the internal_step grid" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="0.01" start="0.00005"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="max_step" valueReference="66" description="Largest step of the adaptive integrators (unused when tolerance = 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-6" max="1" start="0.003"/>
+      <Real unit="s" min="1e-6" max="1" start="0.01"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="servo_rated_voltage" valueReference="67" description="Supply at which servo_resistance, servo_torque_constant, servo_back_emf_constant and servo_friction_torque hold" causality="parameter" variability="fixed" initial="exact">

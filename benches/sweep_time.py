@@ -1,17 +1,18 @@
 """The default operating-region sweep (140 runs) timed with each of its
-integrators, alternately, and their rows compared (issue 15's target: under
-10 s wall on the 2-core machine, the same peaks to 0.01 cm/s).
+integrators, alternately, and their rows compared (the target: under 5 s
+wall on the 2-core machine with the FMU's default integrator, the same
+peaks to 0.01 cm/s as the reference setting).
 
     .venv/bin/python benches/sweep_time.py [--fmu PATH] [--reps 3]
-        [--integrators ros34pw2 rk4] [--reference DIR] [--out DIR]
+        [--integrators default rk4] [--reference DIR] [--out DIR]
 
 Each repetition runs ``python -m fishtools.sweep --integrator NAME`` once
 per integrator, in turn, as a user would (a new process: imports, the
 worker processes, the runs, the CSV and both plots), so that both see the
 same machine load. Prints, per integrator, the median and least wall time
 and the median CPU time of the whole command (children included), the
-ratios to the last integrator named (by default rk4, the FMU's default
-integrator) from the medians, and how its rows compare with the last
+ratios to the last integrator named (by default rk4, the reference
+setting, RK4 at 1 ms) from the medians, and how its rows compare with the last
 one's: the largest difference of a steady speed, the rows that stopped at
 another window, and the five peaks. With ``--reference DIR`` (a
 ``sweep.csv`` made by ``python -m fishtools.sweep --integrator rk4 --set
@@ -83,7 +84,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="benches/sweep_time.py", description=__doc__.split("\n\n")[0])
     ap.add_argument("--fmu", default=os.environ.get("FISH_FMU", str(ROOT / "target/fmu/fish.fmu")))
     ap.add_argument("--reps", type=int, default=3)
-    ap.add_argument("--integrators", nargs="+", default=["ros34pw2", "rk4"])
+    ap.add_argument("--integrators", nargs="+", default=["default", "rk4"])
     ap.add_argument("--reference", help="folder of a sweep.csv to compare every integrator with")
     ap.add_argument("--out", default=str(ROOT / "target" / "sweep_time"))
     args = ap.parse_args(argv)

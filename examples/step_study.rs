@@ -39,7 +39,7 @@ fn cases() -> Vec<Case> {
             }),
         ));
     }
-    for tol in [1e-3, 3e-4, 1e-4, 3e-5, 1e-5] {
+    for tol in [1e-3, 3e-4, 1e-4, 5e-5, 3e-5, 1e-5] {
         cases.push((
             format!("DP5 10 ms tol {tol:e}"),
             Box::new(move |p| Params {

@@ -1,9 +1,10 @@
-//! Step sizes (issue 6, item 7): every communication step from 1e-9 s to
-//! 10 s works; a long step is subdivided on the internal RK4 grid, so it
-//! equals the same interval in short steps (bitwise when the short steps
-//! end on grid points, within the integrator's own discretization error
-//! otherwise); a step too long to compute is discarded at once instead of
-//! hanging the importer. Through the layer's C functions, the ones fish.so's
+//! Step sizes: every communication step from 1e-9 s to 10 s works; with
+//! RK4 (the reference setting) a long step is subdivided on the internal
+//! grid, so it equals the same interval in short steps (bitwise when the
+//! short steps end on grid points, within the integrator's own
+//! discretization error otherwise); with the default adaptive integrator a
+//! split moves the result well within the accuracy budget; a step too long
+//! to compute is discarded at once instead of hanging the importer. Through the layer's C functions, the ones fish.so's
 //! exports call (the test importer `fmi_layer::testing::importer`).
 
 #![cfg(all(
@@ -51,11 +52,17 @@ fn every_step_size_from_a_nanosecond_to_ten_seconds_works() {
 }
 
 /// The fish after swimming 10 s in communication steps `h` (the master
-/// computes t = k h, or sums t += h when `accumulate`), and its outputs.
-fn swim_10s(h: f64, accumulate: bool, internal_step: Option<f64>) -> Vec<f64> {
+/// computes t = k h, or sums t += h when `accumulate`), and its outputs:
+/// with RK4 on the grid of `internal_step` (the reference setting,
+/// `tolerance` 0, 1 ms unless given), or with `None` the FMU's default
+/// integrator.
+fn swim_10s(h: f64, accumulate: bool, internal_step: Option<Option<f64>>) -> Vec<f64> {
     let f = Fmu::new("fish");
     if let Some(dt) = internal_step {
-        assert_eq!(f.set_real(&[Var::InternalStep.vr()], &[dt]), OK);
+        assert_eq!(f.set_real(&[Var::Tolerance.vr()], &[0.0]), OK);
+        if let Some(dt) = dt {
+            assert_eq!(f.set_real(&[Var::InternalStep.vr()], &[dt]), OK);
+        }
     }
     f.init(0.0);
     let n = (10.0 / h).round() as usize;
@@ -71,7 +78,8 @@ fn swim_10s(h: f64, accumulate: bool, internal_step: Option<f64>) -> Vec<f64> {
 
 #[test]
 fn a_ten_second_step_equals_the_same_interval_in_short_steps() {
-    let long = swim_10s(10.0, false, None);
+    let rk4 = Some(None);
+    let long = swim_10s(10.0, false, rk4);
     // The fish moves: the comparison is not between two resting fish.
     let at = |v: Var| {
         output_vrs::<FishSlave>()
@@ -88,7 +96,7 @@ fn a_ten_second_step_equals_the_same_interval_in_short_steps() {
     // "Grid alignment").
     for (h, acc) in [(0.01, false), (0.01, true), (0.001, true), (0.25, true)] {
         assert_eq!(
-            bits(&swim_10s(h, acc, None)),
+            bits(&swim_10s(h, acc, rk4)),
             bits(&long),
             "10 s in steps of {h} (accumulated: {acc})"
         );
@@ -99,8 +107,8 @@ fn a_ten_second_step_equals_the_same_interval_in_short_steps() {
     // the global discretization error of the run itself. That error is
     // estimated by Richardson extrapolation from a run at half the
     // internal step: e ~ |y(dt) - y(dt/2)| 16/15 (RK4 is 4th order).
-    let split = swim_10s(0.0123, true, None);
-    let half = swim_10s(10.0, false, Some(0.0005));
+    let split = swim_10s(0.0123, true, rk4);
+    let half = swim_10s(10.0, false, Some(Some(0.0005)));
     for (k, vr) in output_vrs::<FishSlave>().into_iter().enumerate() {
         let name = fish::table::MODEL_INFO.variables[vr as usize].name;
         let e = (long[k] - half[k]).abs() * 16.0 / 15.0;
@@ -113,6 +121,46 @@ fn a_ten_second_step_equals_the_same_interval_in_short_steps() {
             "{name}: split differs by {d:e}, discretization error {e:e}"
         );
     }
+}
+
+#[test]
+fn with_the_default_integrator_a_split_moves_the_result_well_within_the_budget() {
+    // DOPRI5 lands each communication step exactly and carries its step
+    // across them, so how a master splits its time moves its steps and
+    // the result, by the integrator's local errors (a fraction of its
+    // tolerance 5e-5, relative), not bitwise as RK4 on its grid. Measured
+    // here: 10 s as one step, as 1 000 steps of 10 ms, 10 000 of 1 ms and
+    // 813 of 12.3 ms differ in the head's position by at most 8.6e-6 m and
+    // in any angle by 1.1e-6 rad, about 1 % and 0.1 % of the accuracy
+    // budget's 1 mm and 1 mrad (tests/common/budget.rs); asserted: a tenth
+    // of the budget.
+    let at = |v: Var| {
+        output_vrs::<FishSlave>()
+            .iter()
+            .position(|&vr| vr == v.vr())
+            .expect("an output")
+    };
+    let runs: Vec<Vec<f64>> = [(10.0, false), (0.01, false), (0.001, true), (0.0123, true)]
+        .into_iter()
+        .map(|(h, acc)| swim_10s(h, acc, None))
+        .collect();
+    let position = [Var::X, Var::Y, Var::Z];
+    let angles = [Var::Roll, Var::Pitch, Var::Yaw, Var::Theta1, Var::Theta2];
+    let (mut dp, mut da): (f64, f64) = (0.0, 0.0);
+    for run in &runs[1..] {
+        let d: f64 = position
+            .iter()
+            .map(|&v| (run[at(v)] - runs[0][at(v)]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        dp = dp.max(d);
+        for &v in &angles {
+            da = da.max((run[at(v)] - runs[0][at(v)]).abs());
+        }
+    }
+    eprintln!("splits move the position by {dp:.1e} m and the angles by {da:.1e} rad");
+    assert!(dp < 1e-4, "{dp} m");
+    assert!(da < 1e-4, "{da} rad");
 }
 
 /// A step of `h` from t = 0.01 s is a discard within a second, logs
@@ -137,8 +185,10 @@ fn assert_discarded_at_once(f: &Fmu, h: f64) {
 #[test]
 fn a_step_too_long_to_compute_is_discarded_at_once_and_changes_nothing() {
     // Before this limit, such a step ran 1e15 internal steps and more: the
-    // importer hung. Now it is refused before any work.
+    // importer hung. Now it is refused before any work. (RK4's limit: 10^7
+    // steps of internal_step.)
     let f = Fmu::new("fish");
+    assert_eq!(f.set_real(&[Var::Tolerance.vr()], &[0.0]), OK);
     f.init(0.0);
     assert_eq!(f.step(0.0, 0.01), OK);
     let dt = f.real(Var::InternalStep.vr());
@@ -157,16 +207,15 @@ fn a_step_too_long_to_compute_is_discarded_at_once_and_changes_nothing() {
 #[test]
 fn an_adaptive_step_too_long_for_its_budget_is_discarded_at_once_and_changes_nothing() {
     // With the adaptive integrator the limit is 9 999 spans of
-    // min(max_step, 15 ms), 30 s at the defaults (max_step 3 ms;
+    // min(max_step, 15 ms), 100 s at the defaults (max_step 10 ms;
     // fish::model::fish::step_policy::adaptive_step_limit): beyond it fmi2DoStep
     // is a discard before any work, naming the remedy. Before the limit, a
     // 1e5 s step ran 134 s
     // (docs/HARDENING.md, bug 4). A step within it goes on.
     let f = Fmu::new("fish");
-    assert_eq!(f.set_real(&[Var::Tolerance.vr()], &[1e-6]), OK);
     f.init(0.0);
     assert_eq!(f.step(0.0, 0.01), OK);
-    for h in [31.0, 1e5, 1e300] {
+    for h in [101.0, 1e5, 1e300] {
         assert_discarded_at_once(&f, h);
     }
     assert_eq!(f.step(0.01, 1.0), OK, "{:?}", f.messages());

@@ -59,17 +59,20 @@ fn reference(inputs: &Inputs) -> Vec<Outputs> {
     run(
         Params {
             internal_step: 1e-4,
-            ..Params::DEFAULT
+            ..Params::RK4_REFERENCE
         },
         inputs,
     )
     .out
 }
 
+/// DOPRI5 at `tolerance` with the 3 ms step cap these tests were written
+/// for (the FMU's default caps at 10 ms, BENCHMARKS.md).
 fn adaptive(tolerance: f64) -> Params {
     Params {
         tolerance,
-        ..Params::DEFAULT
+        max_step: 0.003,
+        ..Params::RK4_REFERENCE
     }
 }
 
@@ -88,7 +91,7 @@ fn errors(run: &[Outputs], reference: &[Outputs]) -> (f64, f64, f64) {
 )]
 fn adaptive_matches_the_fine_reference_at_cruise_and_at_the_servo_limit() {
     // (inputs, bounds on position, joint angle, thrust / rms) = 3x the
-    // figures measured at rtol 1e-6 and the default max_step 3 ms, each
+    // figures measured at rtol 1e-6 and max_step 3 ms, each
     // advance starting afresh at max_step: 1.6e-9 m, 6.2e-9 rad, 1.05e-6
     // at the defaults; 5.5e-7 m, 7.9e-6 rad, 3.3e-4 at 2.8 Hz and 7.4 V,
     // where the servo voltage saturates every half beat (a kink in the
@@ -166,15 +169,14 @@ fn adaptive_needs_fewer_evaluations_than_rk4_at_rk4s_thrust_error() {
     // eigenvalue (-1070 1/s; src/model/physics/params.rs), so it needs at least
     // 6 / 3 ms = 2 000 evaluations per second, 0.5 of RK4's: the third of
     // RK4's that the Kp 40 V/rad servo allowed (max_step 15 ms) is out of
-    // reach. Measured at rtol 1e-4: 1 634 accepted and 35 rejected steps
-    // in the 4 s run, 2 504 evaluations per second, 0.63 of RK4's, at
-    // 1.25x RK4's thrust error, each advance starting afresh at max_step;
-    // 1 634 and 27, 2 492 (0.62) at 1.25x with the step carried between
-    // advances. Asserted: the counts as
+    // reach. Measured at rtol 1e-4 with the step carried between advances
+    // and ended on the servos' switches: 1 642 accepted and 18 rejected
+    // steps in the 4 s run, 2 517 evaluations per second, 0.63 of RK4's,
+    // at 1.21x RK4's thrust error. Asserted: the counts as
     // described, under 0.7 of the evaluations, within 2x of the thrust
     // error.
     let reference = reference(&Inputs::DEFAULT);
-    let rk4 = run(Params::DEFAULT, &Inputs::DEFAULT);
+    let rk4 = run(Params::RK4_REFERENCE, &Inputs::DEFAULT);
     let dp = run(adaptive(1e-4), &Inputs::DEFAULT);
     let steps = (RUN / COMM).round() as u64;
     assert_eq!(rk4.evaluations, 40 * steps);
@@ -198,10 +200,10 @@ fn carrying_the_step_cuts_rejections_at_10_ms_communication_steps() {
     // error allows after the steps of the previous one, and is rejected.
     // Carried, the first step is the one the controller proposed at the
     // end of the last advance. Measured by this test (per simulated
-    // second): afresh 254 accepted, 111 rejected, 2 193 evaluations (the
-    // study's figures before the carry); carried 262, 26 and 1 732. The
-    // bounds: rejections below 0.35 of afresh (0.24 measured), evaluations
-    // below 0.85 (0.79), accepted steps within 10 % (+3 %).
+    // second, with the steps ended on the servos' switches): afresh 255
+    // accepted, 102 rejected, 2 166 evaluations; carried 263, 27 and 1 766.
+    // The bounds: rejections below 0.35 of afresh (0.27 measured),
+    // evaluations below 0.85 (0.82), accepted steps within 10 % (+3 %).
     let params = Params {
         max_step: 0.01,
         ..adaptive(1e-5)

@@ -319,7 +319,7 @@ fn depth_drift_is_independent_of_the_internal_step() {
     let z_at = |h: f64| {
         let mut f = fish(Params {
             internal_step: h,
-            ..Params::DEFAULT
+            ..Params::RK4_REFERENCE
         });
         f.advance(&Inputs::DEFAULT, 40.0).expect("finite");
         f.outputs().eta[Z]
@@ -351,7 +351,7 @@ fn vertical_momentum_changes_by_the_impulse_of_the_external_forces() {
     // correction (DT^2 / 12) |dF/dt| is below 1e-6 N s for |dF/dt| < 6 N/s,
     // and the change is about 4e-3 N s.
     let inputs = Inputs::DEFAULT;
-    let mut f = fish(Params::DEFAULT);
+    let mut f = fish(Params::RK4_REFERENCE);
     f.advance(&inputs, 1.0).expect("finite");
     let start = balance(&f, f.outputs(), 0.0);
     let samples = run(&mut f, &inputs, 29.0);
@@ -394,11 +394,11 @@ fn mean_vertical_force_is_the_roll_correlated_side_force() {
     // 3f harmonics of roll and side force add the rest). Its size is below
     // (1/2) |S_1| |Y_1| (|cos| <= 1), itself below 1e-3 N here.
     let inputs = Inputs::DEFAULT;
-    let settled = from_planar_steady_state(Params::DEFAULT, &inputs, 60.0);
+    let settled = from_planar_steady_state(Params::RK4_REFERENCE, &inputs, 60.0);
     for cg_depth in [0.0075, 0.015, 0.03] {
         let params = Params {
             cg_depth,
-            ..Params::DEFAULT
+            ..Params::RK4_REFERENCE
         };
         let mut f = fish(params);
         f.set_state(settled.state(), &inputs).expect("valid");
@@ -454,7 +454,7 @@ fn heave_accelerates_at_the_mean_vertical_force_over_the_added_mass() {
     // 10 %: the heave drag (quadratic, about 1e-5 N at these speeds) and the
     // cycle-to-cycle change of the oscillating momentum.
     let inputs = Inputs::DEFAULT;
-    let mut f = from_planar_steady_state(Params::DEFAULT, &inputs, 60.0);
+    let mut f = from_planar_steady_state(Params::RK4_REFERENCE, &inputs, 60.0);
     f.advance(&inputs, 10.0).expect("finite");
     let samples = run(&mut f, &inputs, 21.0);
     let st = stats(&samples, inputs.tbf);
@@ -481,7 +481,7 @@ fn steady_stats(amplitude_scale: f64, settle: f64) -> Stats {
         amplitude_scale,
         ..Inputs::DEFAULT
     };
-    let mut f = from_planar_steady_state(Params::DEFAULT, &inputs, settle);
+    let mut f = from_planar_steady_state(Params::RK4_REFERENCE, &inputs, settle);
     f.advance(&inputs, 10.0).expect("finite");
     stats(&run(&mut f, &inputs, 10.0), inputs.tbf)
 }
@@ -536,7 +536,7 @@ fn depth_drift_is_bounded_and_trimmed_by_ballast() {
     //    untrimmed one's: the residual is the 5 % by which the cycle means
     //    of F_z vary over the window, and the heave drag.
     let inputs = Inputs::DEFAULT;
-    let mut f = from_planar_steady_state(Params::DEFAULT, &inputs, 60.0);
+    let mut f = from_planar_steady_state(Params::RK4_REFERENCE, &inputs, 60.0);
     let trimmed_start = f.clone();
     f.advance(&inputs, 10.0).expect("finite");
     let samples = run(&mut f, &inputs, 10.0);
@@ -554,7 +554,7 @@ fn depth_drift_is_bounded_and_trimmed_by_ballast() {
     assert!(slope < 0.03, "climb slope {slope}");
 
     // 1. From rest.
-    let mut from_rest = fish(Params::DEFAULT);
+    let mut from_rest = fish(Params::RK4_REFERENCE);
     from_rest.advance(&inputs, 40.0).expect("finite");
     let o = from_rest.outputs();
     let distance = o.eta[0].hypot(o.eta[1]);

@@ -71,9 +71,9 @@ fn at_the_defaults_within_rk4_at_one_millisecond_for_about_half_its_evaluations(
     // Asserted: every error at most RK4's (computed here from the test's
     // own RK4 run), and at most 0.6 of its evaluations.
     let inputs = Inputs::DEFAULT;
-    let reference = reference(Params::DEFAULT, &inputs);
-    let (rk4, rk4_evaluations, _) = run(Params::DEFAULT, &inputs);
-    let (dp8, dp8_evaluations, steps) = run(high_order(Params::DEFAULT, 1e-6), &inputs);
+    let reference = reference(Params::RK4_REFERENCE, &inputs);
+    let (rk4, rk4_evaluations, _) = run(Params::RK4_REFERENCE, &inputs);
+    let (dp8, dp8_evaluations, steps) = run(high_order(Params::RK4_REFERENCE, 1e-6), &inputs);
     let e_rk4 = errors(&rk4, &reference);
     let e_dp8 = errors(&dp8, &reference);
     eprintln!(
@@ -128,7 +128,7 @@ fn with_ideal_servos_the_cross_flow_drag_kinks_set_its_error() {
     let inputs = Inputs::DEFAULT;
     let ideal = Params {
         ideal_servo: true,
-        ..Params::DEFAULT
+        ..Params::RK4_REFERENCE
     };
     let no_cross_flow = Params {
         head_cross_flow_coefficient: 0.0,

@@ -33,7 +33,7 @@ fn scale(y: &[f64], n: usize) -> f64 {
 
 /// The grid times k dt of the default internal step (1 ms), as f64.
 fn grid(k: usize) -> f64 {
-    k as f64 * Params::DEFAULT.internal_step
+    k as f64 * Params::RK4_REFERENCE.internal_step
 }
 
 /// Splits of [0, 1 s] into `pieces` equal parts whose ends are the grid
@@ -54,7 +54,7 @@ fn splits_on_the_grid_give_bitwise_the_same_state() {
     for &ideal_servo in modes {
         let params = Params {
             ideal_servo,
-            ..Params::DEFAULT
+            ..Params::RK4_REFERENCE
         };
         let inputs = Inputs::DEFAULT;
         let (one, t1) = split_run(params, &inputs, &[1.0]);
@@ -89,7 +89,7 @@ fn accumulated_master_steps_give_bitwise_the_same_state() {
     // grid, but the integrator then takes steps of length t_end - t_last
     // and grid(k) - t, which differ from dt by an ulp, and the state
     // differs by rounding.
-    let params = Params::DEFAULT;
+    let params = Params::RK4_REFERENCE;
     let inputs = Inputs::DEFAULT;
     let (one, _) = split_run(params, &inputs, &[1.0]);
     let (ten, _) = split_run(params, &inputs, &[0.1; 10]);
@@ -110,7 +110,7 @@ fn splits_off_the_grid_agree_within_1e_9() {
     for &ideal_servo in modes {
         let params = Params {
             ideal_servo,
-            ..Params::DEFAULT
+            ..Params::RK4_REFERENCE
         };
         let inputs = Inputs::DEFAULT;
         let (one, _) = split_run(params, &inputs, &[1.0]);
@@ -206,7 +206,7 @@ fn ideal_servo_fish_converges_at_fourth_order_with_a_smooth_right_hand_side() {
         ideal_servo: true,
         tail_drag_coefficient: 0.0,
         head_cross_flow_coefficient: 0.0,
-        ..Params::DEFAULT
+        ..Params::RK4_REFERENCE
     };
     let inputs = Inputs::DEFAULT;
     let rows = convergence_table(params, &inputs, &[8e-3, 4e-3, 2e-3, 1e-3]);
@@ -233,7 +233,7 @@ fn ideal_servo_fish_with_drag_converges_at_third_to_fourth_order() {
     // over the table, and tiny errors at the default 1 ms step (1e-9).
     let params = Params {
         ideal_servo: true,
-        ..Params::DEFAULT
+        ..Params::RK4_REFERENCE
     };
     let inputs = Inputs::DEFAULT;
     let rows = convergence_table(params, &inputs, &[8e-3, 4e-3, 2e-3, 1e-3]);
@@ -280,7 +280,7 @@ fn servo_fish_at_1_hz_converges_at_fourth_order() {
     // mode (9.6e-6 against 3.3e-7 at 2 ms; "order" 4.84), not RK4's
     // truncation. Measured: 3.3e-7, 1.8e-8, 1.0e-9 at 2, 1, 0.5 ms, orders
     // 4.21 and 4.11; asserted 4 within 0.5.
-    let params = Params::DEFAULT;
+    let params = Params::RK4_REFERENCE;
     let inputs = Inputs::DEFAULT;
     let sat = saturated_fraction(params, &inputs);
     eprintln!("1 Hz: saturated fraction {sat}");
@@ -308,7 +308,7 @@ fn saturated_servo_fish_at_the_default_step_is_accurate_to_1e_4() {
     // 4.8e-5, 4.8e-5, 4.8e-6, 1.3e-6 at 4, 2, 1, 0.5 ms). Asserted: the
     // accuracy the notes claim for the default 1 ms step (about 1e-4
     // relative), and that 1 ms is more accurate than 4 ms.
-    let params = Params::DEFAULT;
+    let params = Params::RK4_REFERENCE;
     let inputs = Inputs {
         tbf: 2.8,
         ..Inputs::DEFAULT
@@ -328,7 +328,7 @@ fn saturated_servo_fish_at_the_default_step_is_accurate_to_1e_4() {
 fn a_fish_split_at_master_times_matches_one_call_through_a_snapshot() {
     // Restoring a saved state (as an FMU state does) and continuing gives
     // bitwise the run that was never interrupted.
-    let params = Params::DEFAULT;
+    let params = Params::RK4_REFERENCE;
     let inputs = Inputs::DEFAULT;
     let mut a = fish(params);
     a.advance(&inputs, 0.5).expect("finite");
@@ -354,7 +354,7 @@ fn a_long_swim_in_master_steps_stays_on_the_grid() {
     // `examples/profile_advance`). Debug builds swim 10 s only.
     let settle = if DEBUG { 1_000 } else { 10_000 };
     let inputs = Inputs::DEFAULT;
-    let mut f = fish(Params::DEFAULT);
+    let mut f = fish(Params::RK4_REFERENCE);
     for _ in 0..settle {
         f.advance(&inputs, 0.01).expect("finite");
     }

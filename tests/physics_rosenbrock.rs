@@ -38,7 +38,7 @@ fn reference(inputs: &Inputs) -> Vec<Outputs> {
     run(
         Params {
             internal_step: 1e-4,
-            ..Params::DEFAULT
+            ..Params::RK4_REFERENCE
         },
         inputs,
     )
@@ -51,7 +51,7 @@ fn implicit(tolerance: f64, max_step: f64) -> Params {
         tolerance,
         max_step,
         implicit_servos: true,
-        ..Params::DEFAULT
+        ..Params::RK4_REFERENCE
     }
 }
 
@@ -117,7 +117,7 @@ fn at_the_defaults_within_rk4_at_one_millisecond_at_tolerance_1e_7() {
     // every tolerance.
     let inputs = Inputs::DEFAULT;
     let reference = reference(&inputs);
-    let (rk4, rk4_evaluations) = run(Params::DEFAULT, &inputs);
+    let (rk4, rk4_evaluations) = run(Params::RK4_REFERENCE, &inputs);
     let (row, row_evaluations) = run(implicit(1e-7, 0.01), &inputs);
     let e_rk4 = errors(&rk4, &reference);
     let e_row = errors(&row, &reference);
@@ -174,10 +174,10 @@ fn stable_in_the_friction_band_where_rk4_is_not() {
         let after = f.adaptive_steps();
         (m, (after.0 - steps.0, after.1 - steps.1))
     };
-    let (creep, _) = largest_rate(Params::DEFAULT);
+    let (creep, _) = largest_rate(Params::RK4_REFERENCE);
     let (chatter, _) = largest_rate(Params {
         internal_step: 0.005,
-        ..Params::DEFAULT
+        ..Params::RK4_REFERENCE
     });
     let (implicit_creep, steps) = largest_rate(implicit(1e-3, 0.01));
     eprintln!(

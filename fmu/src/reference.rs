@@ -20,9 +20,10 @@ use fmi_layer::variables::{Causality, ModelInfo, Start, VarType};
 use fmi_layer::xml::format_f64;
 
 /// The relative tolerance written to `_ref.opt` (`RelTol`): the value the
-/// cross-check rules show and their examples use. The FMU integrates with
-/// a fixed internal step and has no tolerance of its own; the number tells
-/// a comparison how close an importer's result must come.
+/// cross-check rules show and their examples use. The number tells a
+/// comparison how close an importer's result must come; it is not the
+/// tolerance the FMU integrates with (its own `tolerance` parameter, which
+/// the reference run leaves at its start value).
 pub const REL_TOL: f64 = 1e-4;
 
 /// The largest result or input file the cross-check tools accept (fmpy's

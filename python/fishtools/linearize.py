@@ -16,7 +16,8 @@ response to a small input step against the FMU's nonlinear response
 - the frozen model (A, B, C, D at the start of the step, a linear
   time-invariant system, solved exactly with the matrix exponential);
 - the tangent model along the swimming orbit: RK4 on the same 1 ms grid as
-  the FMU's own RK4, carrying dx with one directional derivative per stage
+  the FMU's RK4 (the reference setting, ``tolerance`` 0, with which the two
+  nonlinear runs are made), carrying dx with one directional derivative per stage
   (the Jacobian of the moment times dx plus B du). The derivative of an
   explicit Runge-Kutta step is that Runge-Kutta step applied to the
   variational equation (discretisation and linearisation commute for
@@ -276,7 +277,10 @@ def check_step(path, start_values: dict, t0: float, input_name: str, du: float,
                horizon: float) -> tuple[Linearization, StepCheck]:
     """Linearises at the state swum to ``t0`` and checks the response to
     ``du`` on ``input_name`` over ``horizon`` (module doc)."""
-    cs = CoSimulation(path, start_values, t0)
+    # The tangent model is the derivative of RK4's discrete flow on its
+    # 1 ms grid (module doc): the nonlinear runs use that integrator, the
+    # reference setting (tolerance 0), whatever the FMU's default.
+    cs = CoSimulation(path, {"tolerance": 0.0, **start_values}, t0)
     me = ModelExchange(path, start_values)
     try:
         x0 = cs.get(me.states)

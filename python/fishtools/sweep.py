@@ -3,7 +3,7 @@
 
 ``python -m fishtools.sweep [--fmu PATH] [--tbf START STOP STEP]
 [--wavelength M ...] [--servo-voltage V ...] [--set NAME=VALUE ...] [--workers N]
-[--scheduler ADDRESS] [--out DIR] [--integrator ros34pw2|rk4|dopri5]
+[--scheduler ADDRESS] [--out DIR] [--integrator default|rk4|ros34pw2|dopri5]
 [--integrator-tolerance TOL]``
 
 Each grid point is one run of fish.fmu from rest. The run goes on window
@@ -15,15 +15,11 @@ change still to come estimated from the geometric decay of those changes
 (Aitken), are below ``rtol`` of the speed (or ``atol``), or at ``t_max``
 (then the row says ``converged = 0``).
 
-The command line runs fish.fmu with its linearly implicit integrator
-ROS34PW2 at rtol 3e-4 and 10 ms steps at most (``--integrator ros34pw2``,
-the default; :data:`INTEGRATORS`): on the default grid the peaks are
-within 0.003 cm/s of those with the FMU's default RK4 at 1 ms
-(``--integrator rk4``), 137 of the 140 runs stop at the same window with
-speeds within 0.0075 cm/s, three stop a window earlier or later (within
-0.04 cm/s, inside the settling tolerance), and the sweep takes 0.44 of the
-time. The library's :class:`Settings` keep the FMU's default integrator
-unless told otherwise.
+The runs use the FMU's default integrator (``--integrator default``);
+``--integrator rk4`` runs them with the reference setting, RK4 at 1 ms,
+and ``ros34pw2`` and ``dopri5`` with the other integrators
+(:data:`INTEGRATORS`). What each costs and how close their peaks are:
+BENCHMARKS.md ("The sweep", ``benches/sweep_time.py``).
 
 Work is split into chunks; each chunk opens one FMU2Slave and resets it
 between its runs (the pattern of fmpy's parameter_variation example). By
@@ -89,24 +85,26 @@ class Settings:
     atol: float = 1e-4  #: absolute tolerance on the speed [m/s]
     max_sample: float = 0.05  #: longest communication step [s]
     min_samples: int = 20  #: fewest communication steps per cycle
-    #: The FMU's parameter ``tolerance``: 0 keeps its default (RK4 at 1 ms);
-    #: > 0 selects an adaptive integrator with this relative tolerance
+    #: The FMU's parameter ``tolerance``: ``None`` keeps its default (its
+    #: adaptive DOPRI5); 0 selects RK4 at ``internal_step`` (the reference
+    #: setting); > 0 an adaptive integrator with this relative tolerance
     #: (DOPRI5, or ROS34PW2 with ``implicit_servos``).
-    integrator_tolerance: float = 0.0
+    integrator_tolerance: float | None = None
     #: The FMU's parameter ``implicit_servos`` (with ``integrator_tolerance``
     #: > 0): the linearly implicit ROS34PW2 instead of DOPRI5.
     implicit_servos: bool = False
     #: The FMU's parameter ``max_step`` [s] of the adaptive integrators; 0
-    #: keeps the FMU's default (3 ms, DOPRI5's stability limit in the servos'
-    #: friction band; ROS34PW2 is stable at any step).
+    #: keeps the FMU's default.
     max_step: float = 0.0
 
     def fmu_values(self) -> dict:
         """The FMU parameters that select the integrator, by name (empty
-        for the FMU's default, RK4 at ``internal_step``)."""
-        if self.integrator_tolerance <= 0.0:
+        for the FMU's default)."""
+        if self.integrator_tolerance is None:
             return {}
         values = {"tolerance": self.integrator_tolerance}
+        if self.integrator_tolerance <= 0.0:
+            return values
         if self.implicit_servos:
             values["implicit_servos"] = True
         if self.max_step > 0.0:
@@ -115,19 +113,17 @@ class Settings:
 
 
 #: The integrators the command line offers (``--integrator``), as
-#: :class:`Settings` fields. The CLI's default is ``ros34pw2``: on the
-#: default grid its peaks are within 0.003 cm/s of RK4's at 1 ms, its
-#: speeds within 0.0075 cm/s where a run stops at the same window (137 of
-#: 140 runs; the others within 0.04 cm/s), at 0.44 of RK4's time
-#: (BENCHMARKS.md, section 5, "The sweep").
-#: ``rk4`` is the FMU's default integrator (RK4 at 1 ms, the reference),
-#: ``dopri5`` the explicit adaptive one at 1e-6.
+#: :class:`Settings` fields: ``default`` the FMU's own (DOPRI5 at its
+#: default tolerance), ``rk4`` the reference setting (RK4 at 1 ms),
+#: ``ros34pw2`` the linearly implicit one at rtol 3e-4 and ``dopri5`` the
+#: explicit adaptive one at 1e-6 (BENCHMARKS.md, "The sweep").
 INTEGRATORS = {
-    "ros34pw2": {"integrator_tolerance": 3e-4, "implicit_servos": True, "max_step": 0.01},
+    "default": {},
     "rk4": {"integrator_tolerance": 0.0},
+    "ros34pw2": {"integrator_tolerance": 3e-4, "implicit_servos": True, "max_step": 0.01},
     "dopri5": {"integrator_tolerance": 1e-6},
 }
-DEFAULT_INTEGRATOR = "ros34pw2"
+DEFAULT_INTEGRATOR = "default"
 
 
 def grid(tbfs, wavelengths, voltages=(6.0,), params: dict | None = None) -> list[Point]:
@@ -415,13 +411,12 @@ def main(argv=None) -> int:
     parser.add_argument("--rtol", type=float, default=Settings.rtol,
                         help=f"relative tolerance of the steady speed (default: {Settings.rtol:g})")
     parser.add_argument("--integrator", choices=list(INTEGRATORS), default=DEFAULT_INTEGRATOR,
-                        help=f"the FMU's integrator for the runs (default: {DEFAULT_INTEGRATOR} "
-                             "at rtol 3e-4, peaks within 0.003 cm/s of rk4's at 0.44 of "
-                             "its time; rk4: the FMU's default, RK4 at 1 ms; dopri5: "
-                             "Dormand-Prince at 1e-6)")
+                        help=f"the FMU's integrator for the runs (default: {DEFAULT_INTEGRATOR}, "
+                             "the FMU's own; rk4: the reference setting, RK4 at 1 ms; "
+                             "ros34pw2 at rtol 3e-4; dopri5 at 1e-6)")
     parser.add_argument("--integrator-tolerance", type=float,
                         help="the relative tolerance of an adaptive --integrator "
-                             "(default: 3e-4 for ros34pw2, 1e-6 for dopri5)")
+                             "(default: the FMU's for default, 3e-4 for ros34pw2, 1e-6 for dopri5)")
     args = parser.parse_args(argv)
 
     try:
@@ -435,7 +430,7 @@ def main(argv=None) -> int:
     if args.integrator_tolerance is not None:
         if args.integrator == "rk4" or not args.integrator_tolerance > 0.0:
             print("error: --integrator-tolerance takes a tolerance > 0 for an adaptive "
-                  "--integrator (ros34pw2 or dopri5)", file=sys.stderr)
+                  "--integrator (default, ros34pw2 or dopri5)", file=sys.stderr)
             return 2
         integrator["integrator_tolerance"] = args.integrator_tolerance
     settings = Settings(t_max=args.t_max, rtol=args.rtol, **integrator)

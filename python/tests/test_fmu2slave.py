@@ -222,22 +222,26 @@ def test_reset_reproduces_a_fresh_run_bit_identically(md, unzipped, vr):
 
 
 def test_adaptive_integrator_agrees_with_rk4_and_restores_bit_identically(md, unzipped, vr):
-    # tolerance > 0 selects Dormand-Prince 5(4) (max_step 3 ms). Against the
-    # default RK4 at 1 ms, 2 s at the defaults agree to the integrators'
-    # errors: tests/physics_adaptive.rs bounds the adaptive one at 4.8e-9 m
-    # and 3.2e-6 of the rms thrust against a 0.1 ms reference over 4 s;
-    # RK4's is 5.1e-9 m and 8.2e-5 of the rms thrust (about 5.5e-6 N).
-    # Asserted, with margin: 1e-7 m, 1e-5 N of thrust (1.5e-4 of its rms),
-    # 1e-6 in the angles and speed.
+    # tolerance > 0 selects Dormand-Prince 5(4) (here at rtol 1e-6 and
+    # max_step 3 ms). Against RK4 at 1 ms (tolerance 0, the reference
+    # setting), 2 s at the defaults agree to the integrators' errors. From
+    # the FMU's start (the tail straight, off its reference, so the servos
+    # saturate at once) RK4 at 1 ms is 1.6e-7 m off RK4 at 0.1 ms in x after
+    # 2 s, DOPRI5 at 1e-6 6.0e-9 m (measured with the model in Rust); from
+    # the tail on its reference, tests/physics_adaptive.rs bounds DOPRI5 at
+    # 4.8e-9 m and 3.2e-6 of the rms thrust over 4 s, RK4's error being
+    # 5.1e-9 m and 8.2e-5 of the rms thrust (about 5.5e-6 N). Asserted, with
+    # margin: 3e-7 m, 1e-5 N of thrust (1.5e-4 of its rms), 1e-6 in the
+    # angles and speed.
     rk4 = new_slave(md, unzipped, "rk4")
-    start(rk4)
+    start(rk4, vr=vr, tolerance=0.0)
     a = run(rk4, vr, 2.0)
     dp = new_slave(md, unzipped, "dopri5")
-    start(dp, vr=vr, tolerance=1e-6)
+    start(dp, vr=vr, tolerance=1e-6, max_step=0.003)
     b = run(dp, vr, 2.0)
     for name, x, y, tol in zip(
         ["x", "y", "yaw", "speed", "thrust", "theta1", "theta2"], a, b,
-        [1e-7, 1e-7, 1e-6, 1e-6, 1e-5, 1e-6, 1e-6],
+        [3e-7, 3e-7, 1e-6, 1e-6, 1e-5, 1e-6, 1e-6],
     ):
         assert abs(x - y) < tol, (name, x, y)
     assert a != b  # a different integrator, not the same code path
@@ -273,7 +277,7 @@ def test_the_order_8_integrator_is_selected_and_within_its_measured_errors(
     # against RK4 after 2 s: 1.7e-7 m in x, 3.5e-10 rad, 4.3e-8 N; asserted
     # with a margin of 2 to 30: 4e-7 m, 1e-8 rad, 1e-6 N.
     rk4 = new_slave(md, unzipped, "rk4")
-    start(rk4)
+    start(rk4, vr=vr, tolerance=0.0)
     a = run(rk4, vr, 2.0)
     dp8 = new_slave(md, unzipped, "dop853")
     start(dp8, vr=vr, tolerance=1e-6, max_step=0.01, high_order=True)
@@ -312,7 +316,7 @@ def test_the_linearly_implicit_integrator_is_selected_and_within_its_measured_er
     # with a margin of 3: 2.4e-4 m, 8.1e-4 rad, and 15 % of the rms thrust,
     # about 0.067 N (see the test above), i.e. 1e-2 N.
     rk4 = new_slave(md, unzipped, "rk4")
-    start(rk4)
+    start(rk4, vr=vr, tolerance=0.0)
     a = run(rk4, vr, 2.0)
     row = new_slave(md, unzipped, "ros34pw2")
     start(row, vr=vr, tolerance=1e-2, max_step=0.01, implicit_servos=True)

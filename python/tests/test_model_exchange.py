@@ -69,9 +69,11 @@ OPERATING_POINTS = {
 
 
 def cs(fmu_path, start_values, stop_time, **extra):
+    """Co-Simulation with RK4 (the reference setting, ``tolerance`` 0), at
+    its 1 ms or the ``internal_step`` in ``extra``."""
     return simulate_fmu(str(fmu_path), fmi_type="CoSimulation", stop_time=stop_time,
                         output_interval=OUTPUT_INTERVAL, output=NAMES,
-                        start_values=dict(start_values, **extra))
+                        start_values=dict(start_values, tolerance=0.0, **extra))
 
 
 def me(fmu_path, start_values, stop_time, solver, **kw):

@@ -111,19 +111,15 @@ def test_grid_helpers():
         sweep.steady_speed(None, sweep.Point(0.0, 0.74))
 
 
-@pytest.mark.parametrize("integrator", ["dopri5", "ros34pw2"])
-def test_the_adaptive_integrators_give_the_same_speeds(fmu_path, local_rows, integrator):
-    # The command line's integrators against the FMU's default RK4 at 1 ms
-    # (the fixture). DOPRI5 at 1e-6: against RK4 at 0.25 ms its steady
-    # speeds were off by 1.2e-6 (1 Hz, 0.5 m) and 1.9e-5 (1.5 Hz, 1.1 m)
-    # relative at the former servo defaults (Kp 40, J_r 0.02), RK4's at 1 ms
-    # by 9.5e-8 and 3.4e-8. ROS34PW2 at 3e-4 (the CLI's default): on the
-    # default grid every speed within 0.0075 cm/s of RK4's where the run
-    # stops at the same window, 137 of 140 runs (BENCHMARKS.md, section 5,
-    # "The sweep"). Asserted at these two points, which are not near a
-    # stopping decision: the same stopping window and speeds within
-    # 0.01 cm/s (the resolution of the sweep's peaks), far inside the 1 %
-    # tolerance here.
+@pytest.mark.parametrize("integrator", ["rk4", "dopri5", "ros34pw2"])
+def test_the_other_integrators_give_the_same_speeds(fmu_path, local_rows, integrator):
+    # The command line's other integrators against the FMU's default (the
+    # fixture): RK4 at 1 ms, the reference setting, DOPRI5 at 1e-6 and
+    # ROS34PW2 at 3e-4. The default meets the accuracy budget's 1e-3 of the
+    # cycle-mean speed (BENCHMARKS.md); asserted at these two points, which
+    # are not near a stopping decision: the same stopping window and speeds
+    # within 0.01 cm/s (the resolution of the sweep's peaks), far inside
+    # the 1 % tolerance here.
     points, rows = local_rows
     settings = sweep.Settings(rtol=SETTINGS.rtol, atol=SETTINGS.atol, t_max=SETTINGS.t_max,
                               **sweep.INTEGRATORS[integrator])

@@ -260,19 +260,20 @@ pub fn operating_points() -> [(&'static str, bool, Inputs); 5] {
     ]
 }
 
-/// A random operating point a user may pick, from `seed` (a 64-bit LCG,
-/// so that the points are the same on every machine): TBF 0.1 to 2.8 Hz,
+/// A random operating point a user may pick, from `seed` (SplitMix64,
+/// Steele, Lea and Flood 2014, so that the points are the same on every
+/// machine and consecutive seeds are not correlated): TBF 0.1 to 2.8 Hz,
 /// 5 to 7.4 V, wavelength 0.5 to 1.1 m (the sweep's range), steering offset
 /// -0.5 to 0.5 rad, servos real (3 in 4) or ideal.
 pub fn random_point(seed: u64) -> (bool, Inputs) {
-    let mut s = seed
-        .wrapping_mul(6364136223846793005)
-        .wrapping_add(1442695040888963407);
+    let mut s = seed;
     let mut next = || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (s >> 11) as f64 / (1u64 << 53) as f64
+        s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = s;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64
     };
     let tbf = 0.1 + 2.7 * next();
     let servo_voltage = 5.0 + 2.4 * next();

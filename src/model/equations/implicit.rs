@@ -128,8 +128,16 @@ impl Dynamics<'_> {
     fn stiffness_with(&mut self, t: f64, y: &[f64], f: &mut [f64]) -> Result<f64, ModelError> {
         self.derivative(t, y, f)?;
         let n = self.body.tail.len();
-        let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
         let p = &self.body.params;
+        // Outside 3 omega_s of every band the friction's slope is below 1 %
+        // of its peak (sech^2 3 = 0.0099), under the electrical damping: no
+        // joint is stiff, and the slopes need not be computed.
+        let band = 3.0 * p.servo.friction_smoothing_rate;
+        let passive = self.body.tail.links.iter().any(|l| !l.is_servo());
+        if !passive && (p.ideal_servo || self.ws.dtheta.iter().all(|w| w.abs() > band)) {
+            return Ok(0.0);
+        }
+        let inputs = self.inputs.extrapolate(&self.rates, t - self.t0);
         let motor = p.servo.constants_at(inputs.servo_voltage.max(0.0));
         let electrical = if inputs.servo_voltage > 0.0 {
             motor.torque_constant * (motor.back_emf_constant + p.servo.kd) / motor.resistance

@@ -557,6 +557,14 @@ impl Fish {
             record: None,
             command,
         };
+        // RK4 runs on the fixed grid of absolute times. The adaptive
+        // integrators run in time since the advance's start, t - t0 (with
+        // the dynamics' t0 at 0): the dynamics are autonomous (time only
+        // labels the inputs' extrapolation and the errors), and a step of
+        // milliseconds must not vanish in the rounding of a large absolute
+        // time (at 1e15 s the spacing of doubles is 0.125 s).
+        let local = t - t0;
+        let grid_origin = self.clock.grid_origin();
         let adaptive_error = |e| match e {
             AdaptiveError::System(e) => e,
             AdaptiveError::StepSizeTooSmall { t, h } => {
@@ -568,22 +576,28 @@ impl Fish {
         };
         let (state, proposal) = (&mut self.state, &mut self.step_proposal);
         let adaptive = match plan {
-            Plan::Adaptive(tol) => self
-                .dopri
-                .advance_from(&mut sys, &tol, t, state, h, proposal),
-            Plan::LinearlyImplicit(tol) => self
-                .rosenbrock
-                .advance_from(&mut sys, &tol, t, state, h, proposal),
-            Plan::HighOrder(tol) => self
-                .dop853
-                .advance_from(&mut sys, &tol, t, state, h, proposal),
             Plan::FixedStep { dt } => {
-                return self
-                    .rk4
-                    .advance(&mut sys, self.clock.grid_origin(), dt, t, state, h);
+                return self.rk4.advance(&mut sys, grid_origin, dt, t, state, h);
+            }
+            Plan::Adaptive(tol) => {
+                sys.t0 = 0.0;
+                self.dopri
+                    .advance_from(&mut sys, &tol, local, state, h, proposal)
+            }
+            Plan::LinearlyImplicit(tol) => {
+                sys.t0 = 0.0;
+                self.rosenbrock
+                    .advance_from(&mut sys, &tol, local, state, h, proposal)
+            }
+            Plan::HighOrder(tol) => {
+                sys.t0 = 0.0;
+                self.dop853
+                    .advance_from(&mut sys, &tol, local, state, h, proposal)
             }
         };
-        adaptive.map_err(adaptive_error)
+        adaptive
+            .map(|t_end| t_end + t0)
+            .map_err(|e| adaptive_error(e).shifted(t0))
     }
 
     /// [`Fish::integrate`] over `[t0, t0 + h]` with the servos' command
@@ -717,7 +731,7 @@ mod tests {
             Fish::new(Params {
                 roll_damping: d,
                 internal_step: h,
-                ..Params::DEFAULT
+                ..Params::RK4_REFERENCE
             })
             .is_ok()
         };
@@ -754,7 +768,7 @@ mod tests {
         // the default run (8.1e-3 rad, tests/physics_rest_symmetry.rs).
         let mut fish = Fish::new(Params {
             roll_damping: 0.9 * limit,
-            ..Params::DEFAULT
+            ..Params::RK4_REFERENCE
         })
         .expect("inside the bound");
         assert_rolls_within_the_default_runs_bound(&mut fish, 2.0);
@@ -784,7 +798,7 @@ mod tests {
         match err {
             ModelError::StepTooLong { step, limit } => {
                 assert_eq!(step, 1e5);
-                // 9 999 spans of the default max_step (3 ms): 30 s.
+                // 9 999 spans of the default max_step (10 ms): 100 s.
                 assert!(
                     (limit - 9999.0 * Params::DEFAULT.max_step).abs() < 1e-9,
                     "{limit}"
@@ -814,7 +828,7 @@ mod tests {
         let limit = roll_damping_limit(1e-3);
         let stiff = Params {
             roll_damping: 2.0 * limit,
-            ..Params::DEFAULT
+            ..Params::RK4_REFERENCE
         };
         assert!(Fish::new(stiff).is_err());
         let mut fish = Fish::new(Params {
@@ -938,7 +952,7 @@ mod tests {
         fish.set_time(0.0);
         assert_eq!(fish.step_proposal(), None, "set_time clears it");
         // Fixed-step RK4 has none.
-        let mut rk4 = Fish::new(Params::DEFAULT).unwrap();
+        let mut rk4 = Fish::new(Params::RK4_REFERENCE).unwrap();
         rk4.advance(&Inputs::DEFAULT, 0.05).unwrap();
         assert_eq!(rk4.step_proposal(), None);
     }

@@ -136,7 +136,7 @@ mod tests {
 
     #[test]
     fn a_fixed_step_advance_may_take_ten_million_internal_steps() {
-        let p = Params::DEFAULT;
+        let p = Params::RK4_REFERENCE;
         assert_eq!(plan(&p, 1e4), Ok(Plan::FixedStep { dt: 1e-3 }));
         let refused = plan(&p, 1e4 * (1.0 + 1e-9)).unwrap_err();
         assert!((refused.limit - 1e4).abs() < 1e-9, "{refused:?}");
@@ -148,12 +148,13 @@ mod tests {
     fn an_adaptive_advance_gets_its_budget_or_is_refused() {
         let p = Params {
             tolerance: 1e-6,
+            max_step: 0.003,
             ..Params::DEFAULT
         };
         match plan(&p, 0.01) {
             Ok(Plan::Adaptive(tol)) => {
                 // 1 000 plus 1 000 per span begun: 0.01 s is 3 1/3 spans
-                // of the default max_step (3 ms), so 4 spans.
+                // of a max_step of 3 ms, so 4 spans.
                 assert_eq!(tol.max_steps, 5000);
                 assert_eq!(tol.rtol, 1e-6);
                 assert_eq!(tol.atol, 1e-6 * ABSOLUTE_TOLERANCE_SCALE);

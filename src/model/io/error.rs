@@ -73,3 +73,28 @@ impl std::fmt::Display for ModelError {
 }
 
 impl std::error::Error for ModelError {}
+
+impl ModelError {
+    /// The error with `dt` added to the times it names: an integrator that
+    /// runs in time relative to its start reports times from 0.
+    pub fn shifted(self, dt: f64) -> ModelError {
+        match self {
+            ModelError::NonFinite { time } => ModelError::NonFinite { time: time + dt },
+            ModelError::PitchSingularity { time } => {
+                ModelError::PitchSingularity { time: time + dt }
+            }
+            ModelError::SingularMassMatrix { time } => {
+                ModelError::SingularMassMatrix { time: time + dt }
+            }
+            ModelError::StepSizeTooSmall { time, step } => ModelError::StepSizeTooSmall {
+                time: time + dt,
+                step,
+            },
+            ModelError::TooManySteps { time, attempts } => ModelError::TooManySteps {
+                time: time + dt,
+                attempts,
+            },
+            other => other,
+        }
+    }
+}

@@ -87,21 +87,23 @@ pub struct Params {
     /// Joints follow their references exactly (prescribed kinematics); the
     /// servo torque reported is the one needed to do so. Default false.
     pub ideal_servo: bool,
-    /// Internal integration step of RK4 \[s\]. Default 0.001 (the servo loop is
-    /// the stiffest part; see docs/convergence.md).
+    /// Internal integration step of RK4 \[s\] (with `tolerance` = 0).
+    /// Default 0.001: the reference setting [`Params::RK4_REFERENCE`] (the
+    /// servo loop is the stiffest part, docs/convergence.md).
     pub internal_step: f64,
     /// Relative tolerance of the adaptive integrator (Dormand-Prince 5(4),
-    /// src/model/integration/adaptive.rs); 0 selects fixed-step RK4 on the grid of
-    /// `internal_step`. Default 0 (RK4).
+    /// src/model/integration/adaptive.rs, its steps ended on the servos'
+    /// switches and held within its damping range in the friction band); 0
+    /// selects fixed-step RK4 on the grid of `internal_step`. Default 5e-5:
+    /// the loosest tolerance measured that meets the accuracy budget at the
+    /// five operating points of the step study and at random ones
+    /// (BENCHMARKS.md; 1e-4 misses it at one of them).
     pub tolerance: f64,
     /// The largest step of the adaptive integrator \[s\] (unused by RK4).
-    /// Default 0.003, below DOPRI5's real-axis stability limit
-    /// 3.3 / 1070 s = 3.1 ms for the friction smoothing's eigenvalue with the
-    /// data-sheet servo (Kp 200 V/rad, J_r 0.003 kg m2; BENCHMARKS.md,
-    /// section 5), so that long communication steps do not probe unstable
-    /// step sizes. (0.015 with the former Kp 40 V/rad, J_r 0.02 kg m2, whose
-    /// eigenvalue was -185 1/s; at 15 ms the new servo made 27 % of the
-    /// attempted steps rejections.)
+    /// Default 0.01, a whole default communication step: in the friction
+    /// band the step control keeps DOPRI5's steps within its damping range
+    /// by the band's stiffness (src/model/equations/implicit.rs), so long
+    /// steps need no cap of their own.
     pub max_step: f64,
     /// With `tolerance` > 0: integrate with the linearly implicit
     /// Rosenbrock-W method ROS34PW2 (src/model/integration/rosenbrock.rs), whose
@@ -146,8 +148,8 @@ impl Params {
         flow_speed: 0.0,
         ideal_servo: false,
         internal_step: 0.001,
-        tolerance: 0.0,
-        max_step: 0.003,
+        tolerance: 5e-5,
+        max_step: 0.01,
         implicit_servos: false,
         high_order: false,
     };
@@ -155,9 +157,10 @@ impl Params {
 
 impl Params {
     /// The reference setting: the default fish integrated by fixed-step
-    /// RK4 at 1 ms (`tolerance` 0), whose errors are 10x to 10^6x below the
-    /// accuracy budget (BENCHMARKS.md); results on a fixed grid, the same
-    /// however a master splits its time.
+    /// RK4 at 1 ms (`tolerance` 0), the FMU's integrator before the
+    /// accuracy budget: within it everywhere (at the servo limit by a
+    /// factor of 1.04 only, BENCHMARKS.md), on a fixed grid, so that its
+    /// results are the same however a master splits its time.
     pub const RK4_REFERENCE: Params = Params {
         tolerance: 0.0,
         ..Params::DEFAULT
