@@ -11,9 +11,11 @@ a shared machine.
 Run from the repository root (needs valgrind):
 
     cargo build --release --example profile_advance
-    python3 benches/profile_jobs.py
+    python3 benches/profile_jobs.py [--rk4]
 
-Prints a Markdown table: instructions per evaluation and share, per job.
+profiles the FMU's defaults, or with ``--rk4`` the reference setting (RK4
+at 1 ms, ``tolerance`` 0). Prints a Markdown table: instructions per
+evaluation and share, per job.
 """
 
 from __future__ import annotations
@@ -29,32 +31,38 @@ ROOT = Path(__file__).resolve().parents[1]
 BINARY = ROOT / "target" / "release" / "examples" / "profile_advance"
 
 # (job, patterns matched against the function's name, first match wins).
+# Inlined code counts in the function it was inlined into: most of the
+# link kinematics and the tail's sums are inlined into `assembly::assemble`.
 JOBS = [
-    ("joint references and the wave fit", [r"::wave::", r"::dynamics::joint_references"]),
+    ("joint references (the wave's Fourier series)",
+     [r"::physics::wave::", r"::equations::references::"]),
     ("head terms (rigid body, added mass, Coriolis, restoring, head drag)",
-     [r"::head::", r"::hydrostatics::", r"::assembly::head_terms"]),
-    ("link kinematics", [r"::assembly::link_kinematics", r"::kinematics::", r"::tail::"]),
-    ("the tip-to-base composite sum", [r"::assembly::tip_to_base"]),
-    ("mass matrix and right-hand side", [r"::assembly::"]),
-    ("the solve (Cholesky)", [r"::linalg::"]),
-    ("the servos", [r"::servo::"]),
-    ("the drag quadrature", [r"::drag::"]),
-    ("Lighthill", [r"::lighthill::"]),
-    ("the integrator, the state derivative and the memo",
-     [r"::integrator::", r"::dynamics::", r"::memo::", r"::fish::", r"::record::", r"::inputs::"]),
-    ("libm (sin, cos, atan2, exp, tanh)", [r"__sincos", r"__sin", r"__cos", r"atan2", r"exp", r"tanh",
-                                           r"__ieee754", r"fenv"]),
+     [r"::physics::head::", r"::physics::hydrostatics::"]),
+    ("link kinematics", [r"::physics::kinematics::", r"::physics::tail::"]),
+    ("mass matrix and right-hand side (the assembly, what is inlined into it)",
+     [r"::equations::assembly::", r"::equations::forces::", r"::equations::body::"]),
+    ("the solve (Cholesky)", [r"::numerics::linalg::"]),
+    ("the servos", [r"::physics::servo::"]),
+    ("the drag quadrature", [r"::physics::drag::"]),
+    ("Lighthill", [r"::physics::lighthill::"]),
+    ("the stiffness bound (the mass matrix's factor in a friction band)",
+     [r"::equations::implicit::"]),
+    ("the integrator, the state derivative, the outputs and the memo",
+     [r"::integration::", r"::equations::", r"::fish::", r"::io::"]),
+    ("libm (sin, cos, asin, expm1, tanh, pow)",
+     [r"__sincos", r"__sin", r"__cos", r"asin", r"atan2", r"exp", r"tanh", r"pow",
+      r"__ieee754", r"fenv"]),
     ("memcpy and the rest", [r""]),
 ]
 
 
-def profile() -> tuple[dict[str, int], int]:
+def profile(extra: list[str]) -> tuple[dict[str, int], int]:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "callgrind.out"
         run = subprocess.run(
             ["valgrind", "--tool=callgrind", "--collect-atstart=no",
              "--toggle-collect=profile_advance::measured", f"--callgrind-out-file={out}",
-             str(BINARY)],
+             str(BINARY), *extra],
             capture_output=True, text=True, check=True)
         evaluations = int(re.search(r"(\d+) evaluations computed", run.stdout).group(1))
         text = subprocess.run(["callgrind_annotate", "--inclusive=no", "--threshold=100", "--auto=no", str(out)],
@@ -76,7 +84,8 @@ def main() -> int:
     if not BINARY.exists():
         print(f"build it first: cargo build --release --example profile_advance", file=sys.stderr)
         return 2
-    by_function, evaluations = profile()
+    extra = ["2", "2", "rk4"] if "--rk4" in sys.argv[1:] else []
+    by_function, evaluations = profile(extra)
     jobs: dict[str, int] = defaultdict(int)
     for function, count in by_function.items():
         for job, patterns in JOBS:
