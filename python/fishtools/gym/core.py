@@ -74,7 +74,8 @@ class FishEnv(gymnasium.Env):
     - ``random_start``: reset to a state drawn from the warm-up swim's
       (default True) or always to the state after initialization;
     - ``warmup_time``, ``warmup_interval``, ``warmup_inputs``: the warm-up
-      swim (default 4 s at the FMU's start inputs, a state every 0.5 s);
+      swim (default 10 s at the FMU's start inputs, tbf 1 Hz straight
+      ahead, a state every second);
     - ``energy_weight``: reward per joule of electrical energy drawn;
     - ``render_mode``: None, ``"rgb_array"`` or ``"human"``.
     """
@@ -94,8 +95,8 @@ class FishEnv(gymnasium.Env):
         actions: Sequence[str] | None = None,
         action_ranges: Mapping[str, tuple[float, float]] | None = None,
         random_start: bool = True,
-        warmup_time: float = 4.0,
-        warmup_interval: float = 0.5,
+        warmup_time: float = 10.0,
+        warmup_interval: float = 1.0,
         warmup_inputs: Mapping[str, float] | None = None,
         energy_weight: float = 0.01,
         render_mode: str | None = None,
@@ -142,6 +143,7 @@ class FishEnv(gymnasium.Env):
         self.action_low, self.action_high = lo, hi
         self._centre = 0.5 * (lo + hi)
         self._half = 0.5 * (hi - lo)
+        self._lo, self._hi = lo.tolist(), hi.tolist()
         self.joints = joint_names(variables.values())
         rates = [f"d{j}" for j in self.joints]
         for name in rates:
@@ -315,16 +317,20 @@ class FishEnv(gymnasium.Env):
     def action_of(self, values: Mapping[str, float]) -> np.ndarray:
         """The action (in [-1, 1], clipped) that commands these input values
         (by name, in their units); inputs not named keep the current command."""
-        phys = self._command.copy()
+        phys = np.array(self._command, dtype=np.float64)
         for name, value in values.items():
             phys[self.actions.index(name)] = value
         a = (phys - self._centre) / self._half
         return np.clip(a, -1.0, 1.0).astype(np.float32)
 
     def inputs_of(self, action) -> dict[str, float]:
-        """The input values (by name, in their units) an action commands."""
-        a = self._check_action(action)
-        return dict(zip(self.actions, (self._centre + self._half * a).tolist()))
+        """The input values (by name, in their units) an action commands:
+        ``((1 - a) low + (1 + a) high) / 2``, exactly ``low`` at -1 and
+        ``high`` at 1."""
+        return dict(zip(self.actions, self._scaled(self._check_action(action).tolist())))
+
+    def _scaled(self, a: list[float]) -> list[float]:
+        return [0.5 * ((1.0 - x) * lo + (1.0 + x) * hi) for x, lo, hi in zip(a, self._lo, self._hi)]
 
     def _check_action(self, action) -> np.ndarray:
         try:
@@ -370,8 +376,8 @@ class FishEnv(gymnasium.Env):
         self._n = 0  # substeps since the episode's start
         self._steps = 0
         self._energy = 0.0
-        self._command = np.asarray(self._slave.getReal(list(self._act_vr)), dtype=np.float64)
-        self._last = ((self._command - self._centre) / self._half).tolist()
+        self._command = self._slave.getReal(list(self._act_vr))
+        self._last = ((np.array(self._command) - self._centre) / self._half).tolist()
         pose = self._read()
         self._get_real(self._component, self._smp_vr, 3, self._smp_val)
         self._speed_mean = self._smp_val[1]
@@ -394,14 +400,14 @@ class FishEnv(gymnasium.Env):
         if self._done:
             raise gymnasium.error.ResetNeeded(
                 "the episode has ended (terminated or truncated): call reset()")
-        a = self._check_action(action)
-        u = self._centre + self._half * a
+        a = self._check_action(action).tolist()
+        u = self._scaled(a)
         val = self._act_val
-        for i, x in enumerate(u.tolist()):
+        for i, x in enumerate(u):
             val[i] = x
         self._set_real(self._component, self._act_vr, len(val), val)
         self._command = u
-        self._last = a.tolist()
+        self._last = a
         h, c = self.substep, self._component
         do_step, get_real = self._do_step, self._get_real
         svr, sval = self._smp_vr, self._smp_val

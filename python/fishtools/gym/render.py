@@ -63,7 +63,7 @@ class Renderer:
         from matplotlib.patches import Circle, Polygon
 
         env, fig = self.env, self.fig
-        ax = fig.add_axes((0.1, 0.1, 0.86, 0.8))
+        ax = fig.add_axes((0.13, 0.1, 0.83, 0.8))
         ax.set_xlabel("x (north) [m]")
         ax.set_ylabel("y (east) [m]")
         ax.set_aspect("equal", adjustable="box")
@@ -148,7 +148,7 @@ class Renderer:
         the waypoint task the start and every target, widened when the fish
         leaves it."""
         ax = self.ax
-        aspect = (0.8 * SIZE[1]) / (0.86 * SIZE[0])
+        aspect = (0.8 * SIZE[1]) / (0.83 * SIZE[0])
         if follow:
             cx, cy = centre
             half = 2.0 * L
