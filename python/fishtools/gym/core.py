@@ -368,7 +368,8 @@ class FishEnv(gymnasium.Env):
                 raise ValueError(f"options: start = {k} is not a saved state 0 .. "
                                  f"{len(self._states) - 1}")
         elif self.random_start:
-            k = int(self.np_random.integers(len(self._states)))
+            # uniform over the saved states (random() is cheaper than integers())
+            k = min(int(self.np_random.random() * len(self._states)), len(self._states) - 1)
         t0, state = self._states[k]
         self._slave.setFMUstate(state)
         self._start_index = k
@@ -376,8 +377,11 @@ class FishEnv(gymnasium.Env):
         self._n = 0  # substeps since the episode's start
         self._steps = 0
         self._energy = 0.0
-        self._command = self._slave.getReal(list(self._act_vr))
-        self._last = ((np.array(self._command) - self._centre) / self._half).tolist()
+        val = self._act_val
+        self._get_real(self._component, self._act_vr, len(val), val)
+        self._command = val[:]
+        self._last = [(u - 0.5 * (lo + hi)) / (0.5 * (hi - lo))
+                      for u, lo, hi in zip(self._command, self._lo, self._hi)]
         pose = self._read()
         self._get_real(self._component, self._smp_vr, 3, self._smp_val)
         self._speed_mean = self._smp_val[1]

@@ -68,15 +68,20 @@ class FishHeadingEnv(FishEnv):
                 ["heading_error_cos", "heading_error_sin", "speed_setpoint"], [1.0, 1.0, 0.2])
 
     def _task_reset(self, pose) -> None:
-        rng = self.np_random
         a, b = self.segment
         u0, u1 = self.speed_range
+        # Enough segments for the time limit at their shortest, 3 uniforms
+        # each (heading, speed, duration), in one draw.
+        n = math.ceil(self.time_limit / a) + 1
+        u = self.np_random.random(3 * n).tolist()
         t, schedule = 0.0, []
         yaw0 = pose[2]
-        while t < self.time_limit:
-            heading = yaw0 + float(rng.uniform(-math.pi, math.pi))
-            schedule.append((t, heading, float(rng.uniform(u0, u1))))
-            t += float(rng.uniform(a, b))
+        for k in range(n):
+            if t >= self.time_limit:
+                break
+            heading = yaw0 + math.pi * (2.0 * u[3 * k] - 1.0)
+            schedule.append((t, heading, u0 + (u1 - u0) * u[3 * k + 1]))
+            t += a + (b - a) * u[3 * k + 2]
         self.schedule = schedule
         self._segment = 0
         self._on_course = 0

@@ -1,31 +1,40 @@
 """Learns a policy for a fish environment with CMA-ES, from scratch.
 
 ``python -m fishtools.train [--env FishWaypoint-v0] [--out DIR]
-[--generations G] [--time-budget S] [--popsize P] [--episodes K]
-[--hidden H] [--sigma S] [--workers W] [--eval-episodes N] [--seed S]
-[--fmu PATH] [--set NAME=VALUE ...] [--time-limit S]``
+[--time-budget S] [--generations G] [--popsize P] [--episodes K]
+[--hidden H] [--inputs task|all] [--sigma S] [--workers W]
+[--train-time-limit S] [--validation-episodes N] [--eval-episodes N]
+[--seed S] [--fmu PATH] [--set NAME=VALUE ...] [--time-limit S]``
 
 ``python -m fishtools.train --evaluate DIR/policy.npz [--replays N] [--gif]``
 replays a trained policy with rendering (a window where there is a
 display, else ``evaluate.gif``) and compares it with the autopilot on the
 same seeds.
 
-The policy is :class:`fishtools.gym.policies.MLPPolicy` (linear by default,
-``--hidden H`` for one tanh layer); its parameters are searched by CMA-ES
-(the ``cma`` package, an optional extra: ``pip install fishtools[train]``).
-Each generation, every candidate and the distribution's mean run the same
+The policy is :class:`fishtools.gym.policies.MLPPolicy`: linear by default
+(``--hidden H`` for one tanh layer), reading the task's observations, the
+period means of speed and yaw rate and the last action (``--inputs task``;
+``all`` adds the tail's joint angles and rates). Its parameters are
+searched by CMA-ES (the ``cma`` package, an optional extra: ``pip install
+fishtools[train]``) from zero, with initial step ``--sigma``. Each
+generation, every candidate and the distribution's mean run the same
 ``--episodes`` episodes (seeds ``g K`` to ``g K + K - 1`` in generation g:
-common random numbers); a candidate's fitness is its mean return. Episodes
-run in ``--workers`` processes (default: every CPU), each with its own
-environment. Training stops after ``--generations`` or when ``--time-budget``
-seconds have passed. The result is the distribution's mean, evaluated with
-the autopilot (:class:`~fishtools.gym.policies.AutopilotPolicy`) on
-``--eval-episodes`` seeds from 1,000,000 on, which training never uses.
+common random numbers), cut at ``--train-time-limit`` seconds (default
+60; shorter than the task's own limit, which only a failing episode
+reaches, so that failing candidates cost fewer steps); a candidate's
+fitness is its mean return. Every ``--validate-every`` generations the
+mean runs ``--validation-episodes`` episodes of the environment itself
+(seeds from 900,000 on): the learning curve's success rate. Episodes run
+in ``--workers`` processes (default: every CPU), each with its own
+environments. Training stops after ``--generations`` or when
+``--time-budget`` seconds (default 720) have passed. The result is the
+distribution's mean, evaluated with the autopilot
+(:class:`~fishtools.gym.policies.AutopilotPolicy`) on ``--eval-episodes``
+seeds from 1,000,000 on, which neither training nor validation uses.
 
 Writes into ``--out`` (default ``target/fishtools/train``): ``policy.npz``
-(the policy and how it was trained), ``curve.csv`` and ``curve.png`` (the
-mean policy's return and success rate, and the population's mean return,
-against environment steps, with the autopilot's held-out figures), and
+(the policy and how it was trained), ``curve.csv`` and ``curve.png`` (return
+and success rate against environment steps of training), and
 ``summary.json`` (times, steps, steps per second, success rates).
 """
 
@@ -117,11 +126,12 @@ def train(args) -> dict:
     probe = make_env(args.env, env_kwargs)
     inputs = policy_inputs(probe, args.inputs)
     policy = MLPPolicy.for_env(probe, args.hidden, inputs=inputs)
+    own_limit = probe.unwrapped.time_limit
     probe.close()
     t_start = time.perf_counter()
     train_kwargs = dict(env_kwargs)
     if args.train_time_limit is not None:
-        train_kwargs["time_limit"] = args.train_time_limit
+        train_kwargs["time_limit"] = min(args.train_time_limit, own_limit)
     runner = Runner(args.env, {"train": train_kwargs, "eval": env_kwargs}, args.hidden, inputs,
                     args.workers)
     es = cma.CMAEvolutionStrategy(np.zeros(policy.size), args.sigma,
@@ -349,8 +359,8 @@ def parser() -> argparse.ArgumentParser:
                    help="output folder (default: target/fishtools/train)")
     p.add_argument("--generations", type=int, default=None,
                    help="stop after this many generations (default: only the time budget)")
-    p.add_argument("--time-budget", type=float, default=600.0,
-                   help="stop starting generations after this many seconds (default 600)")
+    p.add_argument("--time-budget", type=float, default=720.0,
+                   help="start no generation after this many seconds (default 720)")
     p.add_argument("--popsize", type=int, default=None,
                    help="CMA-ES population (default: cma's, 4 + 3 ln n)")
     p.add_argument("--episodes", type=int, default=5,
@@ -376,9 +386,9 @@ def parser() -> argparse.ArgumentParser:
                         "for the learning curve (default 10)")
     p.add_argument("--validate-every", type=int, default=2,
                    help="validate every this many generations (default 2)")
-    p.add_argument("--train-time-limit", type=float, default=30.0,
-                   help="time limit [s] of the training episodes (default 30; the held-out "
-                        "evaluation runs the environment's own)")
+    p.add_argument("--train-time-limit", type=float, default=60.0,
+                   help="time limit [s] of the training episodes (default 60; validation "
+                        "and the held-out evaluation run the environment's own)")
     p.add_argument("--evaluate", metavar="POLICY", help="replay a trained policy.npz")
     p.add_argument("--replays", type=int, default=3,
                    help="with --evaluate: episodes replayed (default 3; the first rendered)")

@@ -64,17 +64,18 @@ class FishWaypointEnv(FishEnv):
                 [2.0, 1.0, 1.0])
 
     def _task_reset(self, pose) -> None:
-        rng = self.np_random
-        x, y, yaw = pose[0], pose[1], pose[2]
+        # One draw of 2 n uniforms in [0, 1): n distances, then n directions.
+        u = self.np_random.random(2 * self.n_targets).tolist()
+        n = self.n_targets
         lo, hi = self.target_distance
         L = self.body_length
         targets = []
-        px, py = x, y
-        for k in range(self.n_targets):
-            d = L * float(rng.uniform(lo, hi))
-            phi = float(rng.uniform(-math.pi, math.pi))
+        px, py = pose[0], pose[1]
+        for k in range(n):
+            d = L * (lo + (hi - lo) * u[k])
+            phi = math.pi * (2.0 * u[n + k] - 1.0)
             if k == 0:
-                phi += yaw  # the first: its bearing from the start heading
+                phi += pose[2]  # the first: its bearing from the start heading
             px, py = px + d * math.cos(phi), py + d * math.sin(phi)
             targets.append((px, py))
         self.targets = targets
