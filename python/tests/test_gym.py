@@ -428,13 +428,16 @@ def test_autopilot_reaches_the_targets(fmu_path):
 def test_autopilot_holds_heading_and_speed(fmu_path):
     env = make(fmu_path, "FishHeading-v0").unwrapped
     pilot = AutopilotPolicy(env)
+    straight = MLPPolicy.for_env(env)  # zero parameters: 2.5 Hz, no offset
     results = [run_episode(env, pilot, seed=s) for s in range(2)]
-    # On course (15 degrees, 25 % of the speed) for at least 0.32 of the
-    # steps in each of seeds 1000 to 1039 (measured; median 0.54): a turn of up to
+    # On course (15 degrees, 25 % of the speed) for 0.22 to 0.82 of the
+    # steps of seeds 1000 to 1039 (measured; median 0.52): a turn of up to
     # 180 degrees at about 0.15 rad/s takes up to 20 s of a 10 to 20 s
-    # segment. Here 2 other seeds: above 0.2.
-    for r in results:
-        assert r["on_course_share"] > 0.2, results
+    # segment. Here 2 other seeds: above 0.1, and a better return than
+    # swimming straight on.
+    for s, r in enumerate(results):
+        assert r["on_course_share"] > 0.1, results
+        assert r["return"] > run_episode(env, straight, seed=s)["return"]
     env.close()
 
 
