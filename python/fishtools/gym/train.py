@@ -20,17 +20,21 @@ fishtools[train]``) from zero, with initial step ``--sigma``. Each
 generation, every candidate and the distribution's mean run the same
 ``--episodes`` episodes (seeds ``g K`` to ``g K + K - 1`` in generation g:
 common random numbers), cut at ``--train-time-limit`` seconds (default
-60; shorter than the task's own limit, which only a failing episode
+45; shorter than the task's own limit, which only a failing episode
 reaches, so that failing candidates cost fewer steps); a candidate's
 fitness is its mean return. Every ``--validate-every`` generations the
 mean runs ``--validation-episodes`` episodes of the environment itself
 (seeds from 900,000 on): the learning curve's success rate. Episodes run
 in ``--workers`` processes (default: every CPU), each with its own
-environments. Training stops after ``--generations`` or when
-``--time-budget`` seconds (default 720) have passed. The result is the
-distribution's mean, evaluated with the autopilot
-(:class:`~fishtools.gym.policies.AutopilotPolicy`) on ``--eval-episodes``
-seeds from 1,000,000 on, which neither training nor validation uses.
+environments. First the autopilot
+(:class:`~fishtools.gym.policies.AutopilotPolicy`) runs the
+``--eval-episodes`` held-out seeds (from 1,000,000 on, which neither
+training nor validation uses): the reference. Training stops after
+``--generations``, or when another generation and the trained policy's
+evaluation (estimated from the last validation's episode length and the
+last generation's steps per second) would overrun ``--time-budget``, the
+wall seconds of the whole run (default 780). The result is the
+distribution's mean, evaluated on the autopilot's seeds.
 
 Writes into ``--out`` (default ``target/fishtools/train``): ``policy.npz``
 (the policy and how it was trained), ``curve.csv`` and ``curve.png`` (return
@@ -43,6 +47,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import math
 import multiprocessing
 import os
 import sys
@@ -127,6 +132,7 @@ def train(args) -> dict:
     inputs = policy_inputs(probe, args.inputs)
     policy = MLPPolicy.for_env(probe, args.hidden, inputs=inputs)
     own_limit = probe.unwrapped.time_limit
+    period = probe.unwrapped.control_period
     probe.close()
     t_start = time.perf_counter()
     train_kwargs = dict(env_kwargs)
@@ -138,16 +144,35 @@ def train(args) -> dict:
                                   {"popsize": args.popsize, "seed": args.seed + 1,
                                    "verbose": -9})
     valid_seeds = list(range(VALID_SEED0, VALID_SEED0 + args.validation_episodes))
+    eval_seeds = list(range(EVAL_SEED0, EVAL_SEED0 + args.eval_episodes))
     rows, steps, valid_steps, g = [], 0, 0, 0
     try:
+        # The reference first: the autopilot on the held-out seeds (it does
+        # not depend on the training, and its cost tells the budget what the
+        # trained policy's evaluation will cost).
+        t_eval = time.perf_counter()
+        pilot = runner.run([("eval", None, s) for s in eval_seeds])
+        pilot_wall = time.perf_counter() - t_eval
+        rate = sum(r["steps"] for r in pilot) / pilot_wall if pilot_wall > 0 else math.inf
+        valid_mean_steps = own_limit / period  # until validated: as long as can be
+        gen_wall = 0.0
+        t_train = time.perf_counter()
         while True:
             elapsed = time.perf_counter() - t_start
             if args.generations is not None and g >= args.generations:
                 break
-            if args.time_budget is not None and elapsed >= args.time_budget:
-                break
+            if args.time_budget is not None:
+                # Another generation, then the evaluation of the trained
+                # policy (its episodes as long as in the last validation, at
+                # the last generation's speed), must fit in the budget.
+                left = args.time_budget - elapsed
+                if g and (gen_wall + args.eval_episodes * valid_mean_steps / rate > left):
+                    break
+                if not g and left <= 0:
+                    break
             if (g + 1) * args.episodes > VALID_SEED0:
                 break  # the next seeds would be validation ones
+            t_gen = time.perf_counter()
             seeds = list(range(g * args.episodes, (g + 1) * args.episodes))
             xs = es.ask()
             candidates = [np.asarray(x) for x in xs] + [np.asarray(es.mean)]
@@ -172,7 +197,10 @@ def train(args) -> dict:
                 vs = summary(v)
                 row["validation_return"] = vs["mean_return"]
                 row["validation_success"] = vs["success_rate"]
-            row["wall_s"] = round(time.perf_counter() - t_start, 2)
+                valid_mean_steps = vs["mean_steps"]
+            gen_wall = time.perf_counter() - t_gen
+            rate = sum(r["steps"] for r in results) / gen_wall if gen_wall > 0 else rate
+            row["wall_s"] = round(time.perf_counter() - t_train, 2)  # of training
             rows.append(row)
             if not args.quiet:
                 valid = ("" if row["validation_return"] == "" else
@@ -182,13 +210,11 @@ def train(args) -> dict:
                       f"population {row['population_return']:7.3f}  "
                       f"mean policy {row['mean_policy_return']:7.3f}{valid}  "
                       f"sigma {es.sigma:.3f}", flush=True)
-        train_wall = time.perf_counter() - t_start
+        train_wall = time.perf_counter() - t_train
         policy.set_params(np.asarray(es.mean))
-        # Held-out evaluation: the trained policy and the autopilot, the same seeds.
-        eval_seeds = list(range(EVAL_SEED0, EVAL_SEED0 + args.eval_episodes))
+        # Held-out evaluation of the trained policy, the autopilot's seeds.
         t_eval = time.perf_counter()
         learned = runner.run([("eval", policy.params, s) for s in eval_seeds])
-        pilot = runner.run([("eval", None, s) for s in eval_seeds])
         eval_wall = time.perf_counter() - t_eval
     finally:
         runner.close()
@@ -205,7 +231,7 @@ def train(args) -> dict:
         "train_steps_per_s": round(all_train / train_wall, 1) if train_wall > 0 else None,
         "validation_seeds": [valid_seeds[0], valid_seeds[-1]] if valid_seeds else [],
         "eval_seeds": [eval_seeds[0], eval_seeds[-1]] if eval_seeds else [],
-        "eval_wall_s": round(eval_wall, 1),
+        "eval_wall_s": {"autopilot": round(pilot_wall, 1), "learned": round(eval_wall, 1)},
         "eval_env_steps": sum(r["steps"] for r in learned + pilot),
         "total_wall_s": round(total_wall, 1),
         "learned": summary(learned), "autopilot": summary(pilot),
@@ -301,6 +327,17 @@ def plot_curve(rows: list[dict], result: dict, path: Path) -> None:
     fig.suptitle(f"{result['env']}: CMA-ES, {kind}, {result['generations']} generations, "
                  f"{result['train_wall_s']:.0f} s on {result['workers']} processes", fontsize=10)
     fig.savefig(path, dpi=80)
+    small_png(path)
+
+
+def small_png(path: Path, colors: int = 64) -> None:
+    """Rewrites a PNG with a palette of ``colors`` (a line plot needs few):
+    about a third of the bytes."""
+    from PIL import Image
+
+    with Image.open(path) as im:
+        small = im.convert("RGB").quantize(colors=colors)
+    small.save(path, optimize=True)
 
 
 def evaluate_saved(args) -> int:
@@ -359,8 +396,8 @@ def parser() -> argparse.ArgumentParser:
                    help="output folder (default: target/fishtools/train)")
     p.add_argument("--generations", type=int, default=None,
                    help="stop after this many generations (default: only the time budget)")
-    p.add_argument("--time-budget", type=float, default=720.0,
-                   help="start no generation after this many seconds (default 720)")
+    p.add_argument("--time-budget", type=float, default=780.0,
+                   help="wall seconds of the whole run, evaluations included (default 780)")
     p.add_argument("--popsize", type=int, default=None,
                    help="CMA-ES population (default: cma's, 4 + 3 ln n)")
     p.add_argument("--episodes", type=int, default=5,
@@ -386,8 +423,8 @@ def parser() -> argparse.ArgumentParser:
                         "for the learning curve (default 10)")
     p.add_argument("--validate-every", type=int, default=2,
                    help="validate every this many generations (default 2)")
-    p.add_argument("--train-time-limit", type=float, default=60.0,
-                   help="time limit [s] of the training episodes (default 60; validation "
+    p.add_argument("--train-time-limit", type=float, default=45.0,
+                   help="time limit [s] of the training episodes (default 45; validation "
                         "and the held-out evaluation run the environment's own)")
     p.add_argument("--evaluate", metavar="POLICY", help="replay a trained policy.npz")
     p.add_argument("--replays", type=int, default=3,

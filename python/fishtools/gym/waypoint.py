@@ -37,7 +37,7 @@ class FishWaypointEnv(FishEnv):
 
     def __init__(self, *, targets: int = 3, target_distance: tuple[float, float] = (1.0, 4.0),
                  radius: float = 0.3, arrival_bonus: float = 1.0, progress_weight: float = 1.0,
-                 time_limit: float = 90.0, **kwargs):
+                 time_limit: float = 120.0, **kwargs):
         if not (isinstance(targets, int) and targets >= 1):
             raise ValueError(f"targets = {targets!r}: must be an integer >= 1")
         lo, hi = (float(v) for v in target_distance)
