@@ -38,7 +38,10 @@ vectorised on all, where the time of a step goes, and the cost of a reset.
    rounds alternating, medians: one environment in this process;
    ``SyncVectorEnv`` of 2 (one process); ``AsyncVectorEnv`` of 2 and of 4
    (one process each, shared memory). The ratio AsyncVectorEnv(2) / one
-   environment is the 2-core figure (target: at least 1.8).
+   environment is the 2-core figure (target: at least 1.8). With each,
+   the CPU time of this process per vector step and, for the asynchronous
+   ones, of the workers per environment step (from /proc): on free cores
+   the workers' figure bounds the rate.
 """
 
 from __future__ import annotations
@@ -195,18 +198,32 @@ def vector(env_id: str, kwargs: dict, vector_steps: int) -> dict:
             e.reset(seed=list(range(n)))
             envs[name] = (e, n)
     rates = {k: [] for k in configs}
+    cpu = {k: [] for k in configs}  # (this process per vector step, workers per env step)
     for _ in range(3):
         for name, (e, n) in envs.items():
             a = ACTION if n == 1 else np.tile(ACTION, (n, 1))
             for _ in range(20):
                 e.step(a)
+            workers = [p.pid for p in getattr(e, "processes", [])]
+            w0 = sum(_cpu_of(pid) for pid in workers)
+            c0 = time.process_time()
             t = time.perf_counter()
             for _ in range(vector_steps):
                 e.step(a)
             rates[name].append(n * vector_steps / (time.perf_counter() - t))
+            own = (time.process_time() - c0) / vector_steps
+            theirs = (sum(_cpu_of(pid) for pid in workers) - w0) / (n * vector_steps)
+            cpu[name].append((own, theirs))
     for e, _ in envs.values():
         e.close()
-    return {k: statistics.median(v) for k, v in rates.items()}
+    return {k: (statistics.median(v), statistics.median(c[0] for c in cpu[k]),
+                statistics.median(c[1] for c in cpu[k])) for k, v in rates.items()}
+
+
+def _cpu_of(pid: int) -> float:
+    """User and system CPU seconds of a process, from /proc (Linux)."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
 def main(argv=None) -> int:
@@ -247,9 +264,13 @@ def main(argv=None) -> int:
         v = vector(a.env, kwargs, a.vector_steps)
         print(f"\n3. vectorised: wall-clock environment steps per second, medians of 3 rounds "
               f"of {a.vector_steps} vector steps")
-        one = v["one environment, one process"]
-        for k, x in v.items():
-            print(f"   {k:40s} {x:8.0f} steps/s  ({x / one:.2f}x one)")
+        one = v["one environment, one process"][0]
+        for k, (x, own, theirs) in v.items():
+            line = f"   {k:40s} {x:8.0f} steps/s  ({x / one:.2f}x one); CPU: this process " \
+                   f"{own * 1e6:6.0f} us per vector step"
+            if theirs:
+                line += f", the workers {theirs * 1e6:5.0f} us per environment step"
+            print(line)
     return 0
 
 

@@ -268,9 +268,9 @@ def test_waypoint_return_is_progress_plus_bonuses_minus_energy(fmu_path):
         energy += info["energy"]
         done = term or trunc
     assert trunc and not term and info["is_success"] is False
-    assert env.time == pytest.approx(3.0)
-    assert info["episode_energy"] == pytest.approx(energy, rel=1e-12)
-    expected = d0 - info["distance"] - env.energy_weight * energy
+    assert env.time == pytest.approx(3.0) == info["time"]
+    assert env.episode_energy == pytest.approx(energy, rel=1e-12)
+    expected = d0 - env._distance - env.energy_weight * energy
     assert total == pytest.approx(expected, abs=1e-9)
     env.close()
 

@@ -446,7 +446,7 @@ class FishEnv(gymnasium.Env):
         truncated = self._steps >= self.max_steps and not terminated
         self._done = terminated or truncated
         obs = self._observation(pose)
-        info.update(self._info())
+        info["time"] = self._n * self.substep
         info["energy"] = energy
         if self.render_mode == "human":
             self.render()
@@ -470,6 +470,11 @@ class FishEnv(gymnasium.Env):
 
     def _info(self) -> dict:
         return {"time": self._n * self.substep, "episode_energy": self._energy}
+
+    @property
+    def episode_energy(self) -> float:
+        """Joules of electrical energy drawn since the episode's start."""
+        return self._energy
 
     # ---- episodes as data -----------------------------------------------
     @property

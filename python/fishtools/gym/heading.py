@@ -100,8 +100,8 @@ class FishHeadingEnv(FishEnv):
         reward = -self.control_period * (abs(e) / math.pi + abs(du) / self.speed_scale)
         on = abs(e) < self.on_course_heading and abs(du) < self.on_course_speed * u_d
         self._on_course += on
-        info = {"heading_error": e, "speed_error": du, "on_course": on,
-                "heading_setpoint": heading, "speed_setpoint": u_d}
+        # Few keys: a vector environment merges every key of every step.
+        info = {"heading_error": e, "speed_error": du}
         if self._steps >= self.max_steps:
             share = self._on_course / self._steps
             info["on_course_share"] = share

@@ -205,7 +205,7 @@ def run_episode(env, policy, seed: int | None = None, options=None, frames: list
         if terminated or truncated:
             break
     out = {"return": total, "steps": steps, "success": bool(info.get("is_success", False)),
-           "time": float(info["time"]), "energy": float(info["episode_energy"])}
+           "time": float(info["time"]), "energy": float(env.unwrapped.episode_energy)}
     if "targets_reached" in info:
         out["targets_reached"] = int(info["targets_reached"])
     if "on_course_share" in info:

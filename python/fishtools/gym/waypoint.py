@@ -99,8 +99,8 @@ class FishWaypointEnv(FishEnv):
             else:
                 d = self._distance_to(pose)
         self._distance = d
-        reached = self.target + (1 if terminated else 0)
-        info = {"target": self.target, "distance": d, "targets_reached": reached}
+        # Few keys: a vector environment merges every key of every step.
+        info = {"targets_reached": self.target + (1 if terminated else 0)}
         if terminated or self._steps >= self.max_steps:
             info["is_success"] = terminated
         return reward, terminated, info
