@@ -26,11 +26,6 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
-#: Pages that a branch in progress adds, linked from here before it
-#: lands: a link to one of them passes while it is missing (and is
-#: checked like any other once it exists).
-PENDING = {"docs/guide/gym.md"}
-
 INLINE = re.compile(r"!?\[(?:[^\[\]]|\[[^\]]*\])*\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)")
 REFERENCE = re.compile(r"^\s{0,3}\[[^\]]+\]:\s*<?(\S+?)>?(?:\s+.*)?$")
 HEADING = re.compile(r"^\s{0,3}(#{1,6})\s+(.*?)\s*#*\s*$")
@@ -109,8 +104,6 @@ def check(page: Path, cache: dict) -> list:
                 problems.append(f"{where}: points outside the repository")
                 continue
             if not dest.exists():
-                if rel_dest in PENDING:
-                    continue
                 problems.append(f"{where}: no such file")
                 continue
             if fragment:
