@@ -449,11 +449,14 @@ pub struct ReferenceSeries {
     /// a_jk and b_jk, joint-major: joint j's harmonic 2i + 1 at j terms + i.
     a: Vec<f64>,
     b: Vec<f64>,
-    /// Scratch of an evaluation: cos and sin of the odd multiples of phi.
+    /// Scratch of an evaluation: cos and sin of the odd multiples of phi
+    /// (of a refit: of the sampled phases).
     cos: Vec<f64>,
     sin: Vec<f64>,
-    /// Scratch of a refit: the sampled angles and one fit's references.
+    /// Scratch of a refit: the sampled angles, those of the attempt with
+    /// half as many samples, and one fit's references.
     angles: Vec<f64>,
+    previous_angles: Vec<f64>,
     refs: Vec<JointReference<f64>>,
 }
 
@@ -476,11 +479,22 @@ impl ReferenceSeries {
         self.joints = n;
         self.terms = 0;
         self.refs.resize(n, JointReference::default());
+        self.angles.clear();
         for samples in [64usize, 128, 256, 512] {
             let half = samples / 2;
             // angles[m n + j]: joint j at phi_m = 2 pi m / samples, m < half.
+            // The previous, half as many, samples are this one's even m (the
+            // same phases to the bit: 2 pi m / M = 2 pi (2 m) / (2 M) in
+            // floating point too), so only the odd m are fitted anew.
+            std::mem::swap(&mut self.angles, &mut self.previous_angles);
             self.angles.resize(half * n, 0.0);
             for m in 0..half {
+                if m % 2 == 0 && !self.previous_angles.is_empty() {
+                    let from = (m / 2) * n;
+                    self.angles[m * n..(m + 1) * n]
+                        .copy_from_slice(&self.previous_angles[from..from + n]);
+                    continue;
+                }
                 let phi = std::f64::consts::TAU * m as f64 / samples as f64;
                 fit_joints(wave, lengths, phi, &mut self.refs);
                 for (j, r) in self.refs.iter().enumerate() {
@@ -490,6 +504,16 @@ impl ReferenceSeries {
                     self.angles[m * n + j] = r.angle;
                 }
             }
+            // cos and sin of 2 pi r / samples: k phi_m is 2 pi (k m mod
+            // samples) / samples, so one sine and cosine per sample serves
+            // every harmonic.
+            self.cos.clear();
+            self.sin.clear();
+            for r in 0..samples {
+                let (s, c) = (std::f64::consts::TAU * r as f64 / samples as f64).sin_cos();
+                self.cos.push(c);
+                self.sin.push(s);
+            }
             let terms = half / 2;
             self.a.resize(n * terms, 0.0);
             self.b.resize(n * terms, 0.0);
@@ -497,13 +521,12 @@ impl ReferenceSeries {
             let scale = 4.0 / samples as f64;
             for j in 0..n {
                 for i in 0..terms {
-                    let k = (2 * i + 1) as f64;
+                    let k = 2 * i + 1;
                     let (mut a, mut b) = (0.0, 0.0);
                     for m in 0..half {
-                        let phi = std::f64::consts::TAU * m as f64 / samples as f64;
-                        let (s, c) = (k * phi).sin_cos();
-                        a += self.angles[m * n + j] * c;
-                        b += self.angles[m * n + j] * s;
+                        let r = (k * m) % samples;
+                        a += self.angles[m * n + j] * self.cos[r];
+                        b += self.angles[m * n + j] * self.sin[r];
                     }
                     self.a[j * terms + i] = scale * a;
                     self.b[j * terms + i] = scale * b;
