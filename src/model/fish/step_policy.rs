@@ -29,7 +29,7 @@ pub const MAX_INTERNAL_STEPS: u64 = 10_000_000;
 
 /// The unit of the adaptive integrator's step budget \[s\]: 15 ms (the
 /// default `max_step` before the data-sheet servo), or `max_step` itself
-/// where it is smaller (as the default 3 ms is).
+/// where it is smaller (as the default 10 ms is).
 pub const BUDGET_SPAN: f64 = 0.015;
 
 /// Attempted steps one advance may take per [`BUDGET_SPAN`] of its length.
@@ -44,8 +44,8 @@ pub const ADAPTIVE_STEPS_PER_SPAN: u64 = 1000;
 pub const MAX_ADAPTIVE_SPANS: u64 = (MAX_INTERNAL_STEPS - 1000) / ADAPTIVE_STEPS_PER_SPAN;
 
 /// The longest advance \[s\] the adaptive integrator takes in one call:
-/// [`MAX_ADAPTIVE_SPANS`] spans of `min(max_step, BUDGET_SPAN)` (30 s at
-/// the default max_step of 3 ms; 150 s at max_step 15 ms or more).
+/// [`MAX_ADAPTIVE_SPANS`] spans of `min(max_step, BUDGET_SPAN)` (100 s at
+/// the default max_step of 10 ms; 150 s at max_step 15 ms or more).
 pub fn adaptive_step_limit(max_step: f64) -> f64 {
     MAX_ADAPTIVE_SPANS as f64 * max_step.min(BUDGET_SPAN)
 }

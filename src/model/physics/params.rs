@@ -115,7 +115,7 @@ pub struct Params {
     pub implicit_servos: bool,
     /// With `tolerance` > 0 (and `implicit_servos` false): integrate with
     /// the explicit Dormand-Prince 8(5,3) method DOP853
-    /// (src/model/dop853.rs), of order 8, instead of Dormand-Prince 5(4).
+    /// (src/model/integration/dop853.rs), of order 8, instead of Dormand-Prince 5(4).
     /// Unused when `tolerance` = 0. Default false.
     pub high_order: bool,
 }
