@@ -17,12 +17,14 @@
 //! Markdown table of every setting, or only of those whose label contains
 //! SUBSTRING (the FMU's default is always printed, for comparison).
 //! `STEP_STUDY_POINTS=N` adds N random operating points a user may pick
-//! (`budget::random_point`, seeds 1..=N) after the five.
+//! (`budget::random_point`, seeds 1..=N) after the five;
+//! `STEP_STUDY_LINKS=n` swims a tail of n equal links (as the n-link
+//! archives have) instead of the paper's two.
 
 #[path = "../tests/common/budget.rs"]
 mod budget;
 
-use budget::{Errors, errors, operating_points, random_point, reference, swim};
+use budget::{Errors, errors, operating_points, random_point, reference_tail, swim_tail};
 use fish::model::{Inputs, Params};
 
 type Case = (String, Box<dyn Fn(Params) -> Params>);
@@ -121,6 +123,9 @@ fn main() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(0);
+    let links: Option<usize> = std::env::var("STEP_STUDY_LINKS")
+        .ok()
+        .and_then(|v| v.parse().ok());
     let mut points: Vec<(String, bool, Inputs)> = operating_points()
         .into_iter()
         .map(|(l, i, u)| (l.to_string(), i, u))
@@ -151,10 +156,10 @@ fn main() {
             ideal_servo: *ideal,
             ..Params::DEFAULT
         };
-        let reference = reference(base, inputs);
+        let reference = reference_tail(base, links, inputs);
         for (label, make) in &cases {
             let params = make(base);
-            let t = swim(params, inputs, runs);
+            let t = swim_tail(params, links, inputs, runs);
             let e = errors(&t, &reference, inputs.tbf);
             println!("{}", row(name, label, &e, &t, params.tolerance > 0.0));
         }

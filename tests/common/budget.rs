@@ -10,6 +10,7 @@
 //! `#[path]`) and the tests that hold the default to the budget.
 #![allow(dead_code)]
 
+use fish::model::physics::tail::Link;
 use fish::model::{Fish, Inputs, Params};
 use std::time::Instant;
 
@@ -46,13 +47,23 @@ pub struct Trace {
 /// The run of `params` and `inputs` over [`DURATION`], timed `runs` times
 /// (the least wall time kept; the trace is deterministic).
 pub fn swim(params: Params, inputs: &Inputs, runs: usize) -> Trace {
+    swim_tail(params, None, inputs, runs)
+}
+
+/// [`swim`] with a tail of `links` equal links (`Link::uniform_tail`, as
+/// the n-link archives have) instead of the paper's two.
+pub fn swim_tail(params: Params, links: Option<usize>, inputs: &Inputs, runs: usize) -> Trace {
     let steps = (DURATION / COMM).round() as usize;
     let mut best = Trace {
         seconds: f64::INFINITY,
         ..Trace::default()
     };
     for _ in 0..runs.max(1) {
-        let mut fish = Fish::new(params).expect("valid parameters");
+        let mut fish = match links {
+            None => Fish::new(params),
+            Some(n) => Fish::with_links(params, &Link::uniform_tail(&params, n)),
+        }
+        .expect("valid parameters");
         fish.place_tail_on_reference(inputs).expect("the reference");
         let mut t = Trace::default();
         let before = fish.evaluations();
@@ -87,6 +98,11 @@ pub fn swim(params: Params, inputs: &Inputs, runs: usize) -> Trace {
 
 /// The reference run: `params` with RK4 at [`REFERENCE_STEP`].
 pub fn reference(params: Params, inputs: &Inputs) -> Trace {
+    reference_tail(params, None, inputs)
+}
+
+/// [`reference`] with the tail of [`swim_tail`].
+pub fn reference_tail(params: Params, links: Option<usize>, inputs: &Inputs) -> Trace {
     let p = Params {
         internal_step: REFERENCE_STEP,
         tolerance: 0.0,
@@ -94,7 +110,7 @@ pub fn reference(params: Params, inputs: &Inputs) -> Trace {
         high_order: false,
         ..params
     };
-    swim(p, inputs, 1)
+    swim_tail(p, links, inputs, 1)
 }
 
 /// The errors the budget bounds.
