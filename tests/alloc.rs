@@ -249,6 +249,42 @@ fn do_step_allocates_nothing_after_warm_up() {
     }
 }
 
+/// A master that changes the body wave at every step (here `wavelength`,
+/// alternately 0.74 and 0.75 m, with the default integrator) makes the
+/// fish refit its joint references' Fourier series at every doStep: the
+/// refit reuses its buffers, so this allocates nothing either once both
+/// waves have been seen.
+#[test]
+fn a_new_wave_at_every_step_allocates_nothing() {
+    let (name, g) = strings();
+    let cb = callbacks();
+    let default_tolerance = fish::model::Params::DEFAULT.tolerance;
+    let c = instantiate_with_tolerance(&name, &g, &cb, default_tolerance, None);
+    let (h, vr) = (0.01, fish::table::Var::Wavelength.vr());
+    let mut t = 0.0;
+    let step = |t: &mut f64, k: usize| {
+        let wavelength = if k % 2 == 0 { 0.74 } else { 0.75 };
+        // SAFETY: a live, initialized instance; one value for one reference.
+        unsafe {
+            assert_eq!(fmi2SetReal(c, &vr, 1, &wavelength), OK);
+            assert_eq!(fmi2DoStep(c, *t, h, fmi2True as fmi2Boolean), OK);
+        }
+        *t += h;
+    };
+    for k in 0..10 {
+        step(&mut t, k);
+    }
+    let ((), heap) = counting(|| {
+        for k in 0..STEPS {
+            step(&mut t, k);
+        }
+    });
+    // SAFETY: a live instance, freed once.
+    unsafe { fmi2FreeInstance(c) };
+    println!("fmi2DoStep with a new wavelength at every step: {heap:?}");
+    assert_eq!(heap.allocs, 0, "{heap:?}");
+}
+
 /// Without the zero assertion: the allocations per step must not grow with
 /// the number of steps (no leak, no growing buffer); kept so that a
 /// regression of the zero test above still says whether it leaks.

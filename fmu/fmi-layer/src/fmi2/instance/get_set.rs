@@ -3,6 +3,17 @@
 
 use super::*;
 
+/// A Real as the messages show it (`{:?}`: the shortest digits that read
+/// back to it), formatted only when a message is made: a value within its
+/// range costs no allocation.
+struct Shown(f64);
+
+impl std::fmt::Display for Shown {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{:?}", self.0)
+    }
+}
+
 impl<S: Slave> Instance<S> {
     /// The table's value reference of the importer's `vr` (the two differ
     /// by the interface's base, 0 in FMI 2.0), or an error naming `vr`.
@@ -91,7 +102,12 @@ impl<S: Slave> Instance<S> {
         Ok((k, v))
     }
 
-    fn check_range(v: &Variable, vr: ValueReference, x: f64, shown: &str) -> Outcome<()> {
+    fn check_range(
+        v: &Variable,
+        vr: ValueReference,
+        x: f64,
+        shown: &dyn std::fmt::Display,
+    ) -> Outcome<()> {
         let below = v.min.is_some_and(|min| x < min);
         let above = v.max.is_some_and(|max| x > max);
         if below || above {
@@ -120,7 +136,7 @@ impl<S: Slave> Instance<S> {
                 v.name
             )));
         }
-        Self::check_range(v, vr, x, &format!("{x:?}"))?;
+        Self::check_range(v, vr, x, &Shown(x))?;
         S::check_real(k, x).map_err(|e| {
             Fault::error(format!(
                 "\"{}\" (value reference {vr}) = {x:?} rejected: {e}; it keeps its value",
@@ -306,7 +322,7 @@ impl<S: Slave> Instance<S> {
             vrs,
             values,
             VarType::Integer,
-            |vr, _, v, x| Self::check_range(v, vr, f64::from(x), &x.to_string()),
+            |vr, _, v, x| Self::check_range(v, vr, f64::from(x), &x),
             Values::set_integer,
         )
     }
