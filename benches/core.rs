@@ -1,5 +1,5 @@
 //! What one core of this machine does per nanosecond, for the floor of the
-//! physics in BENCHMARKS.md (section 7): scalar multiply-adds (a multiply
+//! physics in BENCHMARKS.md ("A floor of the physics"): scalar multiply-adds (a multiply
 //! then an add, 2 flops: the crate is built for baseline x86-64, SSE2
 //! without FMA, and rustc does not fuse them; `f64::mul_add` would call
 //! libm's software `fma`) in eight independent chains (the throughput a

@@ -1,5 +1,5 @@
-//! fish.fmu through its C ABI, called as an importer calls it (issue 5,
-//! benchmark 2; figures in BENCHMARKS.md): `fmi2Instantiate` with a logger,
+//! fish.fmu through its C ABI, called as an importer calls it (figures in
+//! BENCHMARKS.md, "Through the C ABI"): `fmi2Instantiate` with a logger,
 //! `fmi2SetupExperiment`, `fmi2EnterInitializationMode`,
 //! `fmi2ExitInitializationMode`, then a loop of `fmi2DoStep` at the default
 //! inputs and parameters.
@@ -14,10 +14,11 @@
 //! - the same per CPU second of the measuring thread (from
 //!   /proc/thread-self/schedstat), which a shared, loaded machine disturbs
 //!   less than wall time;
-//! - the same for one instance with the parameter `internal_step` at 2, 5
-//!   and 10 ms (10 ms communication steps), for the step-size trade-off;
-//! - the adaptive integrator (`tolerance` 1e-6 and 1e-4) against the
-//!   default RK4, timed in turn in the same rounds, at 10 ms and 1 ms
+//! - the same for one instance with the reference setting, RK4
+//!   (`tolerance` 0), at `internal_step` 2, 5 and 10 ms (10 ms communication
+//!   steps), for the step-size trade-off;
+//! - the default (DOPRI5 at `tolerance` 5e-5) against RK4 at 1 ms and
+//!   DOPRI5 at 1e-6, timed in turn in the same rounds, at 10 ms and 1 ms
 //!   communication steps;
 //! - the speed-up of 2 threads (one instance each, no shared state) against
 //!   1 thread doing the same work, and the threads' CPU time per wall time
@@ -221,35 +222,43 @@ fn main() {
             h * 1e3
         );
     }
-    // One instance with a larger internal step (the parameter), for the
-    // step-size trade-off in BENCHMARKS.md; the default above is 1 ms.
+    // One instance of the reference setting, RK4, with a larger internal
+    // step (the parameter), for the step-size trade-off.
     println!("internal_step  step   steps  RTF(wall)  RTF(thread CPU)  [1 instance, medians]");
     // 10 ms communication steps, 100 s simulated per run.
     let h = 0.01;
     let steps = (10_000 / scale).max(1);
     for dt in [0.002, 0.005, 0.01] {
-        let (wall, cpu) = real_time_factor(1, h, steps, 7, &[(fish::table::Var::InternalStep, dt)]);
+        let (wall, cpu) = real_time_factor(
+            1,
+            h,
+            steps,
+            7,
+            &[
+                (fish::table::Var::Tolerance, 0.0),
+                (fish::table::Var::InternalStep, dt),
+            ],
+        );
         println!(
             "{:>10} ms  {:>3} ms  {steps:>6}  {wall:>9.1}  {cpu:>15.1}",
             dt * 1e3,
             h * 1e3
         );
     }
-    // The adaptive integrator (Dormand-Prince 5(4), the default max_step:
-    // 3 ms since issue 14; BENCHMARKS.md section 2 was measured at 15 ms)
-    // against the default RK4 at 1 ms, the three settings timed in turn in each of
-    // 7 rounds (so that all see the same load): 30 s simulated per run at
-    // 10 ms steps, 10 s at 1 ms. Medians of the RTFs, the median of the
-    // per-round ratios to RK4 and the ratio of the medians (they differ
-    // when the load changes between rounds).
+    // The default (Dormand-Prince 5(4) at its tolerance and max_step)
+    // against RK4 at 1 ms and DOPRI5 at 1e-6, the three settings timed in
+    // turn in each of 7 rounds (so that all see the same load): 30 s
+    // simulated per run at 10 ms steps, 10 s at 1 ms. Medians of the RTFs,
+    // the median of the per-round ratios to the default and the ratio of
+    // the medians (they differ when the load changes between rounds).
     println!(
         "integrator           step  RTF(wall)  median of ratios  ratio of medians  \
          [1 instance, 7 rounds]"
     );
     let settings: [(&str, &[(fish::table::Var, f64)]); 3] = [
-        ("RK4 1 ms (default)", &[]),
+        ("default (DOPRI5 5e-5)", &[]),
+        ("RK4 1 ms", &[(fish::table::Var::Tolerance, 0.0)]),
         ("DOPRI5 tol 1e-6", &[(fish::table::Var::Tolerance, 1e-6)]),
-        ("DOPRI5 tol 1e-4", &[(fish::table::Var::Tolerance, 1e-4)]),
     ];
     for (h, steps) in [(0.01, 3000), (0.001, 10_000)] {
         let steps = (steps / scale).max(1);
@@ -267,15 +276,15 @@ fn main() {
                 rtf[k].push(steps as f64 * h / wall.as_secs_f64());
             }
         }
-        let rk4 = median(rtf[0].clone());
+        let first = median(rtf[0].clone());
         for (k, (name, _)) in settings.iter().enumerate() {
             let ratios: Vec<f64> = rtf[k].iter().zip(&rtf[0]).map(|(a, b)| a / b).collect();
             let this = median(rtf[k].clone());
             println!(
-                "{name:<19}  {:>3} ms  {this:>9.1}  {:>16.2}  {:>16.2}",
+                "{name:<21}  {:>3} ms  {this:>9.1}  {:>16.2}  {:>16.2}",
                 h * 1e3,
                 median(ratios),
-                this / rk4
+                this / first
             );
         }
     }

@@ -1,5 +1,5 @@
-"""fish.fmu's doStep through fmpy against fmpy's own call overhead (issue 5,
-benchmark 3), measured in the same run.
+"""fish.fmu's doStep through fmpy against fmpy's own call overhead, measured
+in the same run (BENCHMARKS.md, "Through fmpy").
 
     .venv/bin/python benches/fmpy_overhead.py [--fish PATH] [--controller PATH]
         [--step 0.01] [--steps 200] [--reps 15] [--get] [--set NAME=VALUE ...]
@@ -27,10 +27,9 @@ lengths divided by the difference of their step counts (so extracting,
 loading and instantiating cancel), median of ``--reps`` pairs.
 
 Prints one line per FMU (median and minimum microseconds per doStep) and
-the ratio fish / controller, the figure the target "at most 2x fmpy's
-overhead" is about.
+the ratio fish / controller.
 
-With ``--getreal`` the yardstick is issue 15's instead: blocks of fish.fmu
+With ``--getreal`` the yardstick is a bare getReal instead: blocks of fish.fmu
 doSteps alternate with blocks of as many bare ``getReal`` calls of one
 variable (``x``) on the same instance, and the ratio doStep / getReal is
 printed (the target: at most 3).
@@ -133,7 +132,7 @@ def main(argv=None) -> int:
     p.add_argument("--simulate", action="store_true",
                    help="time fmpy.simulate_fmu's loop instead of FMU2Slave.doStep")
     p.add_argument("--getreal", action="store_true",
-                   help="compare a doStep with a bare getReal of one variable (issue 15)")
+                   help="compare a doStep with a bare getReal of one variable")
     a = p.parse_args(argv)
     if a.getreal:
         return dostep_against_getreal(a)
@@ -178,8 +177,8 @@ def main(argv=None) -> int:
 
 
 def dostep_against_getreal(a) -> int:
-    """Issue 15's yardstick: fish.fmu's doStep against a bare getReal of
-    one variable, in alternating blocks on the same instance."""
+    """fish.fmu's doStep against a bare getReal of one variable, in
+    alternating blocks on the same instance."""
     fish = Stepper(a.fish, "fish", a.step, [], parse_set(a.set))
     vrs = {v.name: v.valueReference for v in read_model_description(str(a.fish)).modelVariables}
     fish.read = [vrs["x"]]

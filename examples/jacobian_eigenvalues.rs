@@ -1,5 +1,5 @@
 //! What limits the integrator's step: the eigenvalues of the Jacobian
-//! df/dy of the fish's right-hand side (BENCHMARKS.md section 6).
+//! df/dy of the fish's right-hand side (BENCHMARKS.md, "What limits the step").
 //!
 //! At three operating points (the defaults; the servo limit, 2.8 Hz; a
 //! turn, tail_offset 0.3 rad), and at the defaults without the servos'

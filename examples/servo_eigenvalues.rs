@@ -1,4 +1,4 @@
-//! Eigenvalues of the linearized joint dynamics (BENCHMARKS.md, section 5):
+//! Eigenvalues of the linearized joint dynamics (BENCHMARKS.md, "What limits the step"):
 //! the joint block of M^-1 from `Fish::mass_matrix` at the defaults with the
 //! tail on its reference, the servo's stiffness K_t K_p / R and damping
 //! K_t (K_d + K_e) / R, without and with the friction slope tau_c / omega_s

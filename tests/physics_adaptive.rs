@@ -6,7 +6,7 @@
 //! The integrator alone (order conditions, tolerance proportionality on
 //! problems with known solutions, stiff decay, failure modes) is tested in
 //! `model::adaptive`. The bounds here come from `cargo run --release
-//! --example step_study` (BENCHMARKS.md, section 5), which prints the same
+//! --example step_study` (BENCHMARKS.md, "Integrators against the budget"), which prints the same
 //! errors for more settings; each bound is 3x the figure measured there.
 //! Debug builds ignore these (each needs a reference run of 40 000 steps).
 //!
@@ -52,7 +52,7 @@ fn run(params: Params, inputs: &Inputs) -> Run {
 /// 8.2e-5 of the rms at the defaults), at 0.1 ms it is (lambda h = -0.11),
 /// so the reference's error is of the order of 1e-4 of RK4's at 1 ms
 /// (1e-8); where the servos saturate (2.8 Hz) the observed order is 1 to 3
-/// (BENCHMARKS.md section 5), so it is at most 0.1 of RK4's at 1 ms there
+/// (BENCHMARKS.md, "Integrators against the budget"), so it is at most 0.1 of RK4's at 1 ms there
 /// (thrust 1.3e-4), 1.3e-5: 4 % of the adaptive integrator's error
 /// measured at that point, and inside the margin of every bound.
 fn reference(inputs: &Inputs) -> Vec<Outputs> {

@@ -312,7 +312,7 @@ fn depth_drift_is_independent_of_the_internal_step() {
     // 1e-4 relative at 1 ms for the servo loop, the stiffest part).
     // The steps are 0.25, 0.5, 1 ms, not 0.5, 1, 2 ms as before issue 14:
     // with J_r 0.003 kg m2 the friction band's eigenvalue is -1070 1/s
-    // (BENCHMARKS.md, section 5), and at 2 ms (lambda h = -2.1) RK4 is stable
+    // (BENCHMARKS.md, "What limits the step"), and at 2 ms (lambda h = -2.1) RK4 is stable
     // but far from its asymptotic range (it damps that mode by 0.39 per
     // step against the exact 0.12), so the 2 ms run is not O(h^4): measured
     // ratio 5.36 over 0.5, 1, 2 ms and 18.9 over 0.25, 0.5, 1 ms.

@@ -104,7 +104,7 @@ fn energy_rate_equals_shaft_minus_drag_minus_shed_power() {
     // for the first 0.115 s, and V_a = sat(...) is only continuous (the
     // saturating case is the next test). Even on the reference the start is
     // a fast transient: the loop's eigenvalues are -51 +- 88i 1/s and the
-    // friction band's -1070 1/s (BENCHMARKS.md, section 5), so Simpson on
+    // friction band's -1070 1/s (BENCHMARKS.md, "What limits the step"), so Simpson on
     // 1 ms samples is not in its asymptotic range there (lambda dt = 1.07):
     // residuals 7.1e-6 at 1 ms steps and samples, 6.7e-6 at 0.5 ms steps
     // with 1 ms samples (the quadrature, not the integrator), 1.8e-7 at

@@ -8,7 +8,7 @@
 //! its evaluations per step, stiff decay) is tested in `model::dop853`.
 //! The figures quoted come from these tests' own runs (printed with
 //! `--nocapture`) and from `cargo run --release --example step_study DP8`
-//! (BENCHMARKS.md, section 5). Debug builds ignore them (each needs a
+//! (BENCHMARKS.md, "Higher order: DOP853 and the cross-flow drag"). Debug builds ignore them (each needs a
 //! reference run of 40 000 steps).
 //!
 //! `cargo test --release --test physics_high_order -- --nocapture`

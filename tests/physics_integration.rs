@@ -275,7 +275,7 @@ fn servo_fish_at_1_hz_converges_at_fourth_order() {
     // joint rate crosses zero the friction slope tau_c / omega_s = 3.5 N m s
     // gives the joint dynamics a real eigenvalue of -1070 1/s with the
     // issue-14 servo (J_r 0.003 kg m2; -185 1/s with 0.02), so RK4 is stable
-    // for h < 2.785 / 1070 = 2.6 ms (BENCHMARKS.md, section 5). At 4 ms
+    // for h < 2.785 / 1070 = 2.6 ms (BENCHMARKS.md, "What limits the step"). At 4 ms
     // (lambda h = -4.3, |R| = 6.8) the error is the bounded chatter of that
     // mode (9.6e-6 against 3.3e-7 at 2 ms; "order" 4.84), not RK4's
     // truncation. Measured: 3.3e-7, 1.8e-8, 1.0e-9 at 2, 1, 0.5 ms, orders
@@ -350,7 +350,7 @@ fn a_long_swim_in_master_steps_stays_on_the_grid() {
     // evaluations per advance, also after 100 s. A time summed naively
     // drifts off the grid by more than the snap tolerance and ends the
     // advances in sliver steps: 42.00 per advance at 100 s, 42.87 at
-    // 1,000 s before the clock's compensated sum (BENCHMARKS.md section 6,
+    // 1,000 s before the clock's compensated sum (BENCHMARKS.md, "Determinism and time splits",
     // `examples/profile_advance`). Debug builds swim 10 s only.
     let settle = if DEBUG { 1_000 } else { 10_000 };
     let inputs = Inputs::DEFAULT;

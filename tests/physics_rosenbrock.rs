@@ -8,7 +8,7 @@
 //! approximate Jacobian on a problem with a known solution, stiff decay,
 //! failure modes) is tested in `model::rosenbrock`. The figures quoted come
 //! from these tests' own runs (printed with `--nocapture`) and from `cargo
-//! run --release --example step_study ROW` (BENCHMARKS.md, section 5).
+//! run --release --example step_study ROW` (BENCHMARKS.md, "Integrators against the budget").
 //! Debug builds ignore them (each needs a reference run of 40 000 steps).
 //!
 //! `cargo test --release --test physics_rosenbrock -- --nocapture`
@@ -146,7 +146,7 @@ fn stable_in_the_friction_band_where_rk4_is_not() {
     // tail_offset 0.1 rad at tbf 0: the servos settle on their references
     // and then sit inside the friction band (|dtheta| < omega_s =
     // 0.05 rad/s), where the friction's slope gives an eigenvalue of about
-    // -1070 1/s (BENCHMARKS.md, section 5). RK4 is stable there only for
+    // -1070 1/s (BENCHMARKS.md, "What limits the step"). RK4 is stable there only for
     // h < 2.785 / 1070 = 2.6 ms: at 5 ms (lambda h = -5.4, |R| = 27) it
     // chatters across the band (largest |dtheta| over t = 2 to 3 s:
     // 5.1e-2 rad/s measured, the band's width), while at 1 ms it shows the

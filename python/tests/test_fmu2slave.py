@@ -311,7 +311,7 @@ def test_the_linearly_implicit_integrator_is_selected_and_within_its_measured_er
     # max_step 10 ms and tolerance 1e-2 (its loose end) the step study
     # measured, at the defaults over 4 s against a 0.1 ms reference, at
     # most 8.1e-5 m in position, 2.7e-4 rad in the joint angles and 4.9 % of
-    # the rms thrust (BENCHMARKS.md section 5, "Issue 15"); RK4 at 1 ms is
+    # the rms thrust (`step_study ROW`, 2026-12-17); RK4 at 1 ms is
     # within 5.1e-9 m and 2.1e-7 rad of that reference. Asserted after 2 s,
     # with a margin of 3: 2.4e-4 m, 8.1e-4 rad, and 15 % of the rms thrust,
     # about 0.067 N (see the test above), i.e. 1e-2 N.

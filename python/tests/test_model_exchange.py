@@ -6,7 +6,7 @@ The continuous states are the model's state vector (docs/MODEL.md, section
 integrators' errors. The tolerances come from those errors, measured in each
 test against a reference: CS with RK4 at 0.1 ms (`internal_step` = 1e-4),
 whose own error is (0.1)^4 = 1e-4 of RK4's at 1 ms (the method of
-BENCHMARKS.md, section 5). At 30 s and the three operating points below, the
+BENCHMARKS.md, "Integrators against the budget"). At 30 s and the three operating points below, the
 maximum differences were (fmpy 0.3, rtol 1e-8):
 
     operating point       quantity  RK4 1 ms - ref  CVODE - ref  max |ref|

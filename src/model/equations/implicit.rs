@@ -5,7 +5,7 @@
 //! tau_f = tau_c tanh(dtheta / omega_s): inside its band |dtheta| < omega_s
 //! its slope tau_c / omega_s (3.5 N m s at the defaults) adds to the joint's
 //! damping and makes eigenvalues of about -1070 and -258 1/s, against about
-//! 100 1/s for the rest of the spectrum (BENCHMARKS.md, sections 5 and 6).
+//! 100 1/s for the rest of the spectrum (BENCHMARKS.md, "What limits the step").
 //! The friction torque enters the joint rows of M(theta) u_dot = rhs, so
 //!
 //! ```text
@@ -29,7 +29,7 @@
 //! back-EMF and Kd) and 1.2e-5 m with d tau / d theta as well (the loop's
 //! stiffness); 1.1e-8 m with A = 0, where the method is explicit (and
 //! unstable in the band at steps beyond about 3 ms). A is thus the least
-//! that removes the band's stability limit (BENCHMARKS.md, section 5).
+//! that removes the band's stability limit (BENCHMARKS.md, "Linearly implicit: ROS34PW2").
 
 use super::assembly::assemble;
 use super::dynamics::{Dynamics, eliminate_prescribed};

@@ -8,7 +8,7 @@
 //! ([`GRID_SNAP`](crate::model::integration::integrator::GRID_SNAP) of the internal step plus
 //! 4 ulp of the time), so RK4's advances end a hair off the grid and take a
 //! sliver step each (42.9 instead of 40 evaluations per 10 ms advance after
-//! 1,000 s; BENCHMARKS.md section 6). The clock therefore keeps the
+//! 1,000 s; BENCHMARKS.md, "Determinism and time splits"). The clock therefore keeps the
 //! rounding error of the sum in a second word, the carry c (Neumaier's
 //! improvement of Kahan's summation; Higham, *Accuracy and Stability of
 //! Numerical Algorithms*, 2nd ed., 2002, sec. 4.3): with Knuth's TwoSum,

@@ -31,7 +31,7 @@
 //! of a method of order p falls as (omega h)^p: order 8 reaches at one step
 //! per communication step what DOPRI5 needs several for. The fish's
 //! right-hand side is not smooth everywhere, and that is what limits this
-//! method (BENCHMARKS.md, section 5, "The order-8 integrator"): the
+//! method (BENCHMARKS.md, "Higher order: DOP853 and the cross-flow drag"): the
 //! quadratic cross-flow drag |w| w at the tail's quadrature points has a
 //! jump in its second derivative where w changes sign, across which any
 //! Runge-Kutta step's local error is O(h^3) whatever its order (with ideal
