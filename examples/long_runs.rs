@@ -1,4 +1,4 @@
-//! Long runs (issue 6, item 5): the fish swims for an hour of simulated
+//! Long runs: the fish swims for an hour of simulated
 //! time at five operating points (slow, cruise, the servo limit at 2.8 Hz,
 //! turning, diving) and each run is checked for what must hold however long
 //! it lasts: every state finite, the kinetic energy bounded (no growth from
@@ -27,7 +27,7 @@ pub struct Point {
     pub inputs: Inputs,
 }
 
-/// The five operating points of the issue.
+/// The five operating points of docs/HARDENING.md, section 5.
 pub fn points() -> [Point; 5] {
     let i = Inputs::DEFAULT;
     [

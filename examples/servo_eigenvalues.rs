@@ -3,7 +3,7 @@
 //! tail on its reference, the servo's stiffness K_t K_p / R and damping
 //! K_t (K_d + K_e) / R, without and with the friction slope tau_c / omega_s
 //! (a joint rate within the friction band). For the former servo (Kp 40 V/rad,
-//! J_r 0.02 kg m2) and the issue-14 defaults (Kp 200 V/rad, J_r 0.003 kg m2).
+//! J_r 0.02 kg m2) and the data-sheet defaults (Kp 200 V/rad, J_r 0.003 kg m2).
 //!
 //! `cargo run --release --example servo_eigenvalues`
 use fish::model::{Fish, Inputs, Params};

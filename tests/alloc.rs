@@ -1,4 +1,4 @@
-//! Heap use of fish.fmu through its C ABI (issue 5, benchmark 4): a counting
+//! Heap use of fish.fmu through its C ABI (BENCHMARKS.md, "Memory"): a counting
 //! global allocator (this test binary only) wraps the system allocator and
 //! counts, per thread, the allocations and bytes of the calls under test.
 //!

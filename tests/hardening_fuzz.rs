@@ -1,9 +1,9 @@
 //! The fuzz target's logic in the normal test suite: the driver of
 //! `tests/fuzz/fuzz_targets/fmi2_calls.rs` (random sequences of fmi2 calls
-//! on fish.fmu's C ABI, with the hardening checks of issue 6 around every
-//! call, see `tests/fuzz/driver.rs`) replayed over the committed seed
-//! corpus and over seeded pseudo-random inputs. The libFuzzer run itself is
-//! `.ci/fuzz` (docs/HARDENING.md).
+//! on fish.fmu's C ABI, with the hardening checks of docs/HARDENING.md
+//! around every call, see `tests/fuzz/driver.rs`) replayed over the
+//! committed seed corpus and over seeded pseudo-random inputs. The
+//! libFuzzer run itself is `.ci/fuzz` (docs/HARDENING.md).
 
 #![cfg(all(
     target_os = "linux",
@@ -16,7 +16,7 @@ mod driver;
 use std::path::Path;
 
 /// Pseudo-random inputs replayed besides the corpus: in release builds
-/// about a minute of fuzzing on this machine (the issue's short run; 30,000
+/// about a minute of fuzzing on this machine (a short run; 30,000
 /// inputs took 50 to 60 s), fewer in debug builds, where the fish is 30 to
 /// 100 times slower.
 const RANDOM_INPUTS: u64 = if cfg!(debug_assertions) { 40 } else { 30_000 };

@@ -1,5 +1,5 @@
 //! What every input and parameter of fish.fmu gets for NaN, infinities,
-//! negative, zero and out-of-range values (issue 6, item 3): the table in
+//! negative, zero and out-of-range values: the table in
 //! docs/HARDENING.md ("Inputs and parameters"), checked row by row against
 //! the FMU through the layer's C functions (the test importer
 //! `fmi_layer::testing::importer`). The test walks the variable table, so a

@@ -1,4 +1,4 @@
-//! Long runs, short version (issue 6, item 5): the code of
+//! Long runs, short version: the code of
 //! `examples/long_runs.rs` (an hour per operating point, results in
 //! docs/HARDENING.md) for 60 s of simulated time per point.
 //!

@@ -1,4 +1,4 @@
-//! The fuzz driver under Miri (issue 6, item 2): a few call sequences on
+//! The fuzz driver under Miri: a few call sequences on
 //! fish.fmu's C ABI, interpreted by Miri, which checks every unsafe
 //! operation of the layer (pointer casts, tags, slices from raw parts, Box
 //! round trips of instances and FMU states) for undefined behaviour and the

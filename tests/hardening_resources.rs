@@ -1,4 +1,4 @@
-//! Resources (issue 6, item 6): 10,000 instantiate/free cycles in one
+//! Resources: 10,000 instantiate/free cycles in one
 //! process leave the heap as it was (a counting allocator measures the live
 //! bytes: flat memory means no byte leaked per cycle), and 1,000 instances
 //! alive at once each step like one alone and give all their memory back.

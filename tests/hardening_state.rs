@@ -1,4 +1,4 @@
-//! State is never half-updated (issue 6, item 4): after any failed call on
+//! State is never half-updated: after any failed call on
 //! fish.fmu (a bad set, a failed or discarded fmi2DoStep, a bad
 //! deserialization, a call in the wrong state, a bad pointer...) the
 //! instance's state, read with fmi2GetFMUstate and fmi2SerializeFMUstate,
@@ -335,7 +335,7 @@ fn after_any_failed_call_the_state_is_byte_identical_to_before() {
         // The importer gets a reason for every failure.
         assert!(!f.messages().is_empty(), "{name}: logged");
     }
-    // Every kind of failure the issue names is in the list.
+    // Every kind of failure docs/HARDENING.md (section 4) names is in the list.
     assert!(calls.len() >= 30);
 }
 

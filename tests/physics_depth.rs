@@ -310,11 +310,12 @@ fn depth_drift_is_independent_of_the_internal_step() {
     // and not of the step. Accept a ratio 8 to 32 (orders 3 to 5), and the
     // default 1 ms run within 1e-4 of the 0.5 ms one (docs/convergence.md:
     // 1e-4 relative at 1 ms for the servo loop, the stiffest part).
-    // The steps are 0.25, 0.5, 1 ms, not 0.5, 1, 2 ms as before issue 14:
-    // with J_r 0.003 kg m2 the friction band's eigenvalue is -1070 1/s
-    // (BENCHMARKS.md, "What limits the step"), and at 2 ms (lambda h = -2.1) RK4 is stable
-    // but far from its asymptotic range (it damps that mode by 0.39 per
-    // step against the exact 0.12), so the 2 ms run is not O(h^4): measured
+    // The steps are 0.25, 0.5, 1 ms, not 0.5, 1, 2 ms as with the former
+    // servo (J_r 0.02 kg m2): with J_r 0.003 kg m2 the friction band's
+    // eigenvalue is -1070 1/s (BENCHMARKS.md, "What limits the step"), and
+    // at 2 ms (lambda h = -2.1) RK4 is stable but far from its asymptotic
+    // range (it damps that mode by 0.39 per step against the exact 0.12),
+    // so the 2 ms run is not O(h^4): measured
     // ratio 5.36 over 0.5, 1, 2 ms and 18.9 over 0.25, 0.5, 1 ms.
     let z_at = |h: f64| {
         let mut f = fish(Params {

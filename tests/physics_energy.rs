@@ -155,7 +155,7 @@ fn energy_rate_identity_holds_for_tails_of_one_three_and_four_links() {
 fn energy_rate_identity_holds_with_a_saturating_servo() {
     // At 2 Hz the servo loop saturates most of the time and V_a = sat(...)
     // is only continuous: each switch in and out of saturation costs RK4 and
-    // Simpson their order. With Kp = 40 V/rad (before issue 14) a 0.1 ms step
+    // Simpson their order. With Kp = 40 V/rad (the former default) a 0.1 ms step
     // and 0.1 ms samples closed the identity to 1e-6 (3.4e-7 and 6.3e-8);
     // with Kp = 10 V/rad (no saturation) it was 3.6e-8 at 1 ms: numerical,
     // not a missing power. With Kp = 200 V/rad the linear band |e| < V / Kp
@@ -201,7 +201,7 @@ fn steady_powers(
     ignore = "40 s of swimming per case: run with --release"
 )]
 fn steady_cycle_shaft_power_equals_drag_plus_shed_power() {
-    // Issue 2: within 2% over steady cycles. E is periodic there, so the
+    // Within 2% over steady cycles. E is periodic there, so the
     // means balance up to the residual transient of E over the window.
     //
     // The mean shaft power is a small residue of a large oscillation: the

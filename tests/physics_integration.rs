@@ -274,7 +274,7 @@ fn servo_fish_at_1_hz_converges_at_fourth_order() {
     // The table starts at 2 ms, inside RK4's stability interval: where a
     // joint rate crosses zero the friction slope tau_c / omega_s = 3.5 N m s
     // gives the joint dynamics a real eigenvalue of -1070 1/s with the
-    // issue-14 servo (J_r 0.003 kg m2; -185 1/s with 0.02), so RK4 is stable
+    // data-sheet servo (J_r 0.003 kg m2; -185 1/s with 0.02), so RK4 is stable
     // for h < 2.785 / 1070 = 2.6 ms (BENCHMARKS.md, "What limits the step"). At 4 ms
     // (lambda h = -4.3, |R| = 6.8) the error is the bounded chatter of that
     // mode (9.6e-6 against 3.3e-7 at 2 ms; "order" 4.84), not RK4's

@@ -127,7 +127,7 @@ fn default_cg_offset_keeps_roll_and_pitch_small() {
     // The fish swims (so the side forces are those of swimming). Expected
     // distance from rest: surge (m + A11) du/dt = T - k u^2 with T = k U^2
     // gives u = U tanh(t / tau), x(t) = U tau ln cosh(t / tau), tau =
-    // (m + A11) / (k U). With the issue-14 servo the steady speed at the
+    // (m + A11) / (k U). With the data-sheet servo the steady speed at the
     // defaults is U = 0.146 m/s (tests/physics_depth.rs; docs/MODEL.md
     // section 13), m + A11 = 4.5 + 0.110 * 4.25 = 4.97 kg (Lamb's k1 at
     // a/b = 3.24), k = (1/2) rho Cd pi b^2 = 2.54 kg/m: tau = 13.4 s and
@@ -135,7 +135,7 @@ fn default_cg_offset_keeps_roll_and_pitch_small() {
     // "> 5 m" was set for the Kp 40 V/rad servo's faster 1 Hz swimming).
     assert!(x.abs() > 4.0, "x = {x}");
     // Bound: 0.05 rad (2.9 degrees), 1.5 times the estimate with the Kp
-    // 40 V/rad servo (0.032 rad) and 2.6 times it with the issue-14 servo
+    // 40 V/rad servo (0.032 rad) and 2.6 times it with the data-sheet servo
     // (0.36 N / 41.7 N * 2.25 = 0.019 rad), and the estimate itself must
     // stay below it.
     assert!(estimate < 0.05, "the estimate {estimate} exceeds the bound");

@@ -49,7 +49,7 @@ fn speed_at(tbf: f64, voltage: f64, ideal_servo: bool) -> f64 {
 #[cfg_attr(debug_assertions, ignore = "long run: use cargo test --release")]
 fn free_swimming_reaches_a_periodic_steady_state() {
     // Cycle-mean speed over two late windows of whole cycles (40-45 s and
-    // 45-50 s) equal within 1% (issue 2).
+    // 45-50 s) equal within 1%.
     let params = Params::DEFAULT;
     let inputs = Inputs::DEFAULT;
     let mut f = fish(params);
@@ -137,7 +137,7 @@ fn yaw_oscillates_at_the_tail_beat_frequency() {
 fn ideal_servo_stride_is_constant_from_1_to_2_8_hz() {
     // Lighthill theory with prescribed kinematics and quadratic drag: speed
     // is exactly proportional to f (constant Strouhal number), so U/f is
-    // constant; within 5% (issue 2). The head's roll and pitch damping are
+    // constant; within 5%. The head's roll and pitch damping are
     // linear but act on small angles. Settling scales with 1/f (time
     // constant ~ 1/U), so every point gets 25 s at least.
     let mut strides = Vec::new();
@@ -160,9 +160,9 @@ fn ideal_servo_stride_is_constant_from_1_to_2_8_hz() {
 #[test]
 #[cfg_attr(debug_assertions, ignore = "long run: use cargo test --release")]
 fn positive_tail_offset_turns_toward_positive_yaw() {
-    // Issue 2's contract: a positive tail_offset turns the fish toward
-    // positive yaw. Mean yaw rate over 10-15 s (after 10 s settling); the
-    // opposite offset turns the other way.
+    // The interface's contract (docs/model/frames.md): a positive
+    // tail_offset turns the fish toward positive yaw. Mean yaw rate over
+    // 10-15 s (after 10 s settling); the opposite offset turns the other way.
     let mut rates = Vec::new();
     for offset in [0.2, -0.2] {
         let inputs = Inputs {
@@ -209,13 +209,13 @@ fn sweep(grid: &[f64], voltage: f64) -> Vec<f64> {
 #[cfg_attr(debug_assertions, ignore = "long run: use cargo test --release")]
 fn speed_curve_is_a_bell_with_the_data_sheet_servo() {
     // The seed paper: with the servos at 6 V the steady speed against TBF
-    // (0 to 2.8 Hz) is bell-shaped, peak about 17.3 cm/s near 1.1 Hz. Issue
-    // 2 asked for a peak between 0.7 and 1.5 Hz within 30 % of 17.3 cm/s;
-    // that was met only with a rotor inertia (0.02 kg m2) and loop gain
+    // (0 to 2.8 Hz) is bell-shaped, peak about 17.3 cm/s near 1.1 Hz. The
+    // calibration window, a peak between 0.7 and 1.5 Hz within 30 % of
+    // 17.3 cm/s, was met only with a rotor inertia (0.02 kg m2) and loop gain
     // (40 V/rad) that make a no-load 60 deg move take 0.3 to 0.5 s against
-    // the data sheet's 0.20 s. Issue 14 replaced them by data-sheet-
-    // consistent values (servo.rs, no_load_transit_matches_the_data_sheet),
-    // with which the peak moves to 2.3 Hz, as the issue estimated (near
+    // the data sheet's 0.20 s. The defaults are data-sheet-consistent
+    // values (servo.rs, no_load_transit_matches_the_data_sheet), with which
+    // the peak moves to 2.3 Hz, as estimated before they were changed (near
     // 2.25 Hz): the figures asserted here are the ones measured by
     // `python -m fishtools.sweep` at the defaults (docs/MODEL.md, section
     // 13), 30.3 cm/s at 2.3 Hz at 0.74 m; no supported mechanism found
@@ -235,7 +235,7 @@ fn speed_curve_is_a_bell_with_the_data_sheet_servo() {
         .fold((0, 0.0), |b, (k, u)| if u > b.1 { (k, u) } else { b });
     let f6 = grid[k6];
     eprintln!("6 V peak {peak6:.5} m/s at {f6:.1} Hz");
-    // No point is faster than 2 body lengths per second (issue 2).
+    // No point is faster than 2 body lengths per second.
     // Nor is any stride above 0.8 L.
     assert!(peak6 < 2.0 * BODY_LENGTH);
     for (f, u) in grid.iter().zip(&v6) {

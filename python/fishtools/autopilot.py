@@ -57,7 +57,8 @@ class Gains:
     k_r: float = 0.5  #: tail_offset per rad/s of mean yaw rate [s]
     offset_max: float = 0.7  #: tail_offset limit [rad] (the FMU accepts 0.8)
     #: feed-forward speed per TBF [m]: steady speed / TBF at 6 V, 0.74 m with
-    #: the data-sheet servo, 0.145 from 0.7 to 1.0 Hz (0.16 before issue 14)
+    #: the data-sheet servo, 0.145 from 0.7 to 1.0 Hz (0.16 with the former
+    #: servo constants, Kp 40 V/rad and J_r 0.02 kg m2)
     stride: float = 0.145
     k_u: float = 4.0  #: TBF per m/s of speed error [1/m]
     k_i: float = 1.5  #: TBF per m of integrated speed error [1/(m s)]

@@ -12,7 +12,7 @@
 //! a valid checksum) or random buffers, NULL arrays with non-zero counts,
 //! two instances sharing states, instantiation with wrong arguments.
 //!
-//! Around every call it checks the hardening properties of issue 6 and
+//! Around every call it checks the hardening properties (docs/HARDENING.md) and
 //! panics (a crash for libFuzzer) if one fails:
 //! - no call returns fmi2Fatal (a caught panic) or a status outside
 //!   fmi2OK..fmi2Error;

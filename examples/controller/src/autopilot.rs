@@ -45,7 +45,7 @@ pub struct Gains {
     /// tail_offset limit (rad); default 0.7 (fish.fmu accepts 0.8).
     pub offset_max: f64,
     /// Feed-forward speed per TBF (m); default 0.145: fish.fmu's steady
-    /// speed / TBF at 6 V and 0.74 m with the data-sheet servo (issue 14),
+    /// speed / TBF at 6 V and 0.74 m with the data-sheet servo,
     /// 0.1447 to 0.1453 m from 0.7 to 1.0 Hz (docs/data/sweep_defaults.csv).
     /// It was 0.16 for the former Kp 40 V/rad servo; with 0.16 the
     /// feed-forward under-commands the new fish and a 0.12 m/s leg stays

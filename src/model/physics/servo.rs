@@ -639,7 +639,7 @@ mod tests {
 
     #[test]
     fn no_load_transit_matches_the_data_sheet() {
-        // Issue 14: the data sheet's 0.20 s (6.0 V) and 0.18 s (7.4 V) per
+        // The data sheet's 0.20 s (6.0 V) and 0.18 s (7.4 V) per
         // 60 deg at no load, within 10 %. The move cannot be faster than
         // 60 deg at the no-load speed (0.20 / 0.18 s exactly, the figures
         // K_e is derived from): acceleration through J_r and the approach in
