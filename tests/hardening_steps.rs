@@ -163,6 +163,42 @@ fn with_the_default_integrator_a_split_moves_the_result_well_within_the_budget()
     assert!(da < 1e-4, "{da} rad");
 }
 
+#[test]
+fn with_the_default_integrator_how_a_master_rounds_its_time_changes_nothing() {
+    // fmpy steps by h = 10 ms from the points k h; a master that sums its
+    // time, t_{k+1} = t_k + h, and passes the step that reaches it,
+    // t_{k+1} - t_k (as OMSimulator does: its sixth point is
+    // 0.060000000000000005), ends its steps an ulp or so away from k h.
+    // Where both ends of an advance lie on the internal step grid, the
+    // adaptive integrator takes the span as whole internal steps
+    // (`integration::integrator::span_on_grid`), so both masters get the
+    // same result to the bit, as with RK4 on its grid.
+    let (h, n) = (0.01, 1000);
+    let run = |summed: bool| {
+        let f = Fmu::new("fish");
+        f.init(0.0);
+        let (mut t, mut off) = (0.0, 0);
+        for k in 0..n {
+            let (t_k, next) = if summed {
+                (t, t + h)
+            } else {
+                (k as f64 * h, (k + 1) as f64 * h)
+            };
+            let step = if summed { next - t_k } else { h };
+            off += usize::from(next != (k + 1) as f64 * h);
+            assert_eq!(f.step(t_k, step), OK, "{:?}", f.messages());
+            t = next;
+        }
+        (f.outputs(), off)
+    };
+    let ((summed, off), (fmpy_like, _)) = (run(true), run(false));
+    assert!(
+        off > n / 4,
+        "only {off} of the summed points differ from k h"
+    );
+    assert_eq!(bits(&summed), bits(&fmpy_like));
+}
+
 /// A step of `h` from t = 0.01 s is a discard within a second, logs
 /// "split it" and changes nothing; the state saved before it brings the
 /// instance back (a discarded step leaves StepFailed).

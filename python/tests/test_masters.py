@@ -1,8 +1,6 @@
 """fish.fmu and the SSP of fish.fmu + controller.fmu under libcosim and Ecos.
 
-Every comparison is bit for bit, but libcosim's fish.fmu alone with the
-default adaptive integrator, which agrees with fmpy to rounding (its step
-sizes differ from fmpy's by an ulp). Where a master starts or keeps time
+Every comparison is bit for bit. Where a master starts or keeps time
 differently from fmpy, the test names the difference and shows that it is
 the only one: fmpy's own FMU2Slave, driven with that master's start-up or
 clock (fishtools.masters.stepped_fish, jacobi_system), reproduces the
@@ -54,28 +52,17 @@ def ssp_runs(ssp):
 
 # ---- fish.fmu alone ------------------------------------------------------
 
-def assert_within_rounding(a: np.ndarray, b: np.ndarray, label: str) -> None:
-    """Every column within 1e-12 of its largest magnitude: the adaptive
-    integrator's steps end where the master's step sizes say, and sizes
-    that differ by an ulp move them by rounding."""
-    assert len(a) == len(b), f"{label}: {len(a)} rows against {len(b)}"
-    for name in a.dtype.names[1:]:
-        scale = max(float(np.max(np.abs(b[name]))), 1e-300)
-        worst = float(np.max(np.abs(a[name] - b[name])))
-        assert worst <= 1e-12 * scale, f"{label}: {name} differs by {worst:e} (scale {scale:e})"
-
-
 def test_libcosim_runs_fish_alone_as_fmpy_does(fmu_path, fmpy_alone):
     # Both start from the FMU's own start values and pass times on the grid
     # t_k = k dt (libcosim's integer nanoseconds over 1e9, fmpy's k * dt),
-    # within an ulp of each other. With RK4 (the reference setting) fish.fmu
-    # snaps them to its grid: bit for bit. With the default adaptive
-    # integrator the step sizes h_k = t_{k+1} - t_k themselves differ by an
-    # ulp, and so does where its steps end: the results agree to rounding
-    # (measured: 3e-13 N of thrust, 3e-14 rad of yaw after 30 s).
+    # within an ulp of each other, so the step sizes h_k = t_{k+1} - t_k
+    # differ by an ulp too. With RK4 (the reference setting) fish.fmu snaps
+    # the times to its grid; with the default adaptive integrator it takes
+    # each advance between grid points as whole internal steps: bit for bit
+    # either way.
     run = masters.libcosim_fish(fmu_path)
     assert len(run) == 3001 and run["time"][-1] == 30.0
-    assert_within_rounding(run, fmpy_alone, "libcosim, 30 s")
+    assert_bitwise(run, fmpy_alone, "libcosim, 30 s")
     assert np.max(np.abs(run["time"] - fmpy_alone["time"])) < 1e-12
     assert run["x"][-1] > 2.5  # it swam
     rk4 = {"tolerance": 0.0}
@@ -91,12 +78,9 @@ def test_start_values_reach_the_fish_as_through_fmpy(fmu_path, master):
     values = {"tbf": 1.4, "servo_voltage": 7.4, "ideal_servo": True}
     run = master(fmu_path, stop_time=5.0, start_values=values)
     through_fmpy = masters.fmpy_fish(fmu_path, stop_time=5.0, start_values=values)
-    # Ecos passes h = 0.01 at every step, as fmpy does: bit for bit; libcosim
-    # passes differences of nanosecond times (the test above).
-    if master is masters.ecos_fish:
-        assert_bitwise(run, through_fmpy, f"{master.__name__} with start values")
-    else:
-        assert_within_rounding(run, through_fmpy, f"{master.__name__} with start values")
+    # Ecos passes h = 0.01 at every step, as fmpy does; libcosim passes
+    # differences of nanosecond times (the test above): bit for bit both.
+    assert_bitwise(run, through_fmpy, f"{master.__name__} with start values")
     default = masters.fmpy_fish(fmu_path, stop_time=5.0)
     assert not np.array_equal(run["x"], default["x"])
 

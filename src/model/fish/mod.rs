@@ -71,7 +71,7 @@ use crate::model::equations::references::joint_references;
 use crate::model::equations::workspace::Workspace;
 use crate::model::integration::adaptive::{AdaptiveError, Dopri5, StepProposal};
 use crate::model::integration::dop853::Dop853;
-use crate::model::integration::integrator::{OdeSystem, Rk4};
+use crate::model::integration::integrator::{OdeSystem, Rk4, span_on_grid};
 use crate::model::integration::rosenbrock::RosenbrockW;
 use crate::model::integration::step_control::AdaptiveIntegrator;
 use crate::model::physics::params::Params;
@@ -501,7 +501,21 @@ impl Fish {
         self.command_backup.clone_from(&self.command);
         self.step_proposal_backup = self.step_proposal;
         let result = match self.command_period() {
-            None => self.integrate(inputs, rates, plan, t0, t0, span),
+            None => {
+                // An adaptive integrator's span in whole internal steps
+                // where the advance starts and ends on their grid, so that
+                // it does not depend on how the master rounds its time.
+                let span = match plan {
+                    Plan::FixedStep { .. } => span,
+                    _ => span_on_grid(
+                        start.grid_origin(),
+                        self.body.params.internal_step,
+                        t0,
+                        end.time(),
+                    ),
+                };
+                self.integrate(inputs, rates, plan, t0, t0, span)
+            }
             Some(period) => self.integrate_held(inputs, rates, plan, period, t0, span),
         };
         let result = result.and_then(|t_end| {

@@ -62,6 +62,29 @@ pub trait OdeSystem {
 /// where the ulp of t exceeds 1e-9 dt.
 pub const GRID_SNAP: f64 = 1e-9;
 
+/// The length of a span from `t0` to `t1` \[s\] as an integrator that
+/// does not step on the grid t_k = `origin` + k `dt` should take it: where
+/// both ends lie on the grid (within [`GRID_SNAP`] `* dt` plus a few ulps,
+/// as [`Rk4::advance`] counts them), the whole number of grid steps between
+/// them times `dt`; else `t1 - t0`. Two masters whose time bookkeeping
+/// differs by rounding (t + h summed, against k h) then hand an adaptive
+/// integrator the same span to the bit, as RK4's grid steps are.
+pub fn span_on_grid(origin: f64, dt: f64, t0: f64, t1: f64) -> f64 {
+    let span = t1 - t0;
+    if !(dt > 0.0 && dt.is_finite() && origin.is_finite() && t0.is_finite() && t1.is_finite()) {
+        return span;
+    }
+    let tol = GRID_SNAP * dt + 4.0 * f64::EPSILON * t0.abs().max(t1.abs());
+    let index = |t: f64| {
+        let k = ((t - origin) / dt).round();
+        ((t - (origin + k * dt)).abs() <= tol).then_some(k)
+    };
+    match (index(t0), index(t1)) {
+        (Some(k0), Some(k1)) if k1 > k0 => (k1 - k0) * dt,
+        _ => span,
+    }
+}
+
 /// The atomic advance both integrators offer: `h <= 0` or NaN leaves `y`
 /// and the time as they are; otherwise `steps(t + h, y)` runs on `y`,
 /// which is restored from `start` (a copy taken first, of `y`'s length) if
@@ -361,6 +384,22 @@ mod tests {
                 y[0]
             );
         }
+    }
+
+    #[test]
+    fn a_span_between_grid_points_is_whole_steps() {
+        // 0.05 + 0.01 summed is 0.060000000000000005, an ulp off 0.06:
+        // both are the grid's 60th point, and the span from 0.05 is 10 steps.
+        let (dt, summed) = (1e-3, 0.05 + 0.01);
+        assert_ne!(summed, 0.06);
+        assert_eq!(span_on_grid(0.0, dt, 0.05, summed), 10.0 * dt);
+        assert_eq!(span_on_grid(0.0, dt, 0.05, 0.06), 10.0 * dt);
+        // Off the grid (here the end), or a degenerate grid: the plain span.
+        assert_eq!(span_on_grid(0.0, dt, 0.05, 0.0623), 0.0623 - 0.05);
+        assert_eq!(span_on_grid(0.0, 0.0, 0.05, 0.06), 0.06 - 0.05);
+        assert_eq!(span_on_grid(0.0, dt, 0.06, 0.06), 0.0);
+        // A grid with another origin.
+        assert_eq!(span_on_grid(0.0005, dt, 0.0105, 0.0205), 10.0 * dt);
     }
 
     #[test]
