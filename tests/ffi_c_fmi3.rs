@@ -232,11 +232,14 @@ fn every_shipped_fmi3_binary_exports_the_fmi3_functions_only() {
 }
 
 /// The arguments of a long run of `model` on `library`: for the fish 1,000
-/// steps of 10 ms with an internal step of 1 ms, the input halved after
-/// 5 s; for the controller 1,000 steps of 20 ms with a heading error.
+/// steps of 10 ms with the reference setting (RK4 at 1 ms, `tolerance` 0:
+/// fixed steps, so the platforms' maths libraries differ in rounding only;
+/// tests/platforms.rs compares the default integrator within the budget),
+/// the input halved after 5 s; for the controller 1,000 steps of 20 ms with
+/// a heading error.
 fn run_args(model: &str, xml: &str, library: &str) -> Vec<String> {
     let (h, input, value, parameter, parameter_value, outputs) = match model {
-        "fish_fmi3" => ("0.01", "tbf", "1.4", "internal_step", "0.001", FISH_OUTPUTS),
+        "fish_fmi3" => ("0.01", "tbf", "1.4", "tolerance", "0", FISH_OUTPUTS),
         _ => ("0.02", "yaw", "0.5", "k_psi", "0.5", CONTROLLER_OUTPUTS),
     };
     let mut args = vec![

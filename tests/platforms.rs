@@ -7,8 +7,13 @@
 //!   initialization, 3,000 doSteps of 10 ms with an input change at 15 s,
 //!   get and set FMU state, serialize and deserialize, a NaN input refused
 //!   and logged through the callback, reset, free. linux64 runs natively,
-//!   win64 under Debian's wine, aarch64-linux under qemu-user. x, y, yaw
-//!   and thrust after every step must equal linux64's to 1e-12 relative.
+//!   win64 under Debian's wine, aarch64-linux under qemu-user, each with the
+//!   reference setting (RK4 at 1 ms, `tolerance` 0) and with the default
+//!   integrator. With RK4, x, y, yaw and thrust after every step must equal
+//!   linux64's to 1e-12 relative (the maths libraries may round their last
+//!   bit differently); with the default, whose step control can turn such
+//!   a last bit into another step, within the accuracy budget of each
+//!   other (tests/common/budget.rs: 1 mm, 1 mrad, 5 % of the rms thrust).
 //! - Each shipped library's dynamic symbols (binutils' objdump, independent
 //!   of the packager's own check): the 44 fmi2 functions of fish.fmu
 //!   (Co-Simulation and Model Exchange), the 34 of controller.fmu
@@ -84,7 +89,7 @@ fn build_importer(compiler: &str, exe: &Path, extra: &[&str]) {
 /// The GUID and the value references of the input changed mid-run
 /// (tbf), the parameter set before initialization (servo_voltage), and
 /// the outputs compared.
-fn run_args(fish: &Fish, library: &str) -> Vec<String> {
+fn run_args(fish: &Fish, library: &str, setting: &Setting) -> Vec<String> {
     let info = fish.info;
     let vr = |name: &str| {
         info.variables
@@ -100,8 +105,8 @@ fn run_args(fish: &Fish, library: &str) -> Vec<String> {
         "0.01".into(),
         vr("tbf"),
         "1.4".into(),
-        vr("internal_step"),
-        "0.001".into(),
+        vr(setting.parameter.0),
+        setting.parameter.1.into(),
     ];
     for name in OUTPUTS {
         args.push(vr(name));
@@ -111,6 +116,37 @@ fn run_args(fish: &Fish, library: &str) -> Vec<String> {
 
 /// The outputs compared across platforms.
 const OUTPUTS: [&str; 4] = ["x", "y", "yaw", "thrust"];
+
+/// An integrator setting the platforms are compared with: the parameter
+/// the importer sets, and how close the runs must be.
+struct Setting {
+    name: &'static str,
+    parameter: (&'static str, &'static str),
+    within: Within,
+}
+
+enum Within {
+    /// Every output to 1e-12 relative to its largest magnitude.
+    Rounding,
+    /// Within the accuracy budget: x and y to 1 mm, yaw to 1 mrad, the
+    /// thrust to 5 % of its rms.
+    Budget,
+}
+
+const SETTINGS: [Setting; 2] = [
+    Setting {
+        name: "RK4 at 1 ms",
+        parameter: ("tolerance", "0"),
+        within: Within::Rounding,
+    },
+    Setting {
+        // The default's own internal step, set as the one parameter the
+        // importer sets: the default integrator.
+        name: "the default integrator",
+        parameter: ("internal_step", "0.001"),
+        within: Within::Budget,
+    },
+];
 
 /// The "out K V..." rows a run printed, one vector of outputs per step.
 fn rows(stdout: &str) -> Vec<Vec<f64>> {
@@ -162,38 +198,55 @@ fn fishes() -> [Fish; 2] {
 }
 
 /// linux64's run, natively.
-fn linux64_rows(fish: &Fish, dir: &Path) -> Vec<Vec<f64>> {
+fn linux64_rows(fish: &Fish, dir: &Path, setting: &Setting) -> Vec<Vec<f64>> {
     let exe = dir.join("cosim-linux64");
     build_importer("gcc", &exe, &["-ldl", "-lm"]);
     let lib = dir.join(format!("binaries/linux64/{}.so", fish.id()));
     rows(&run(
         Command::new(&exe)
-            .args(run_args(fish, lib.to_str().expect("path")))
+            .args(run_args(fish, lib.to_str().expect("path"), setting))
             .env("COSIM_PRINT", "1"),
         "cosim on linux64",
     ))
 }
 
-/// Every output of `other` equals linux64's to 1e-12 relative: |a - b| <=
-/// 1e-12 max(|a|, |b|, s), with s the output's largest magnitude over the
-/// run, so that values passing through zero (y, yaw, thrust) are compared
-/// relative to their scale. (The maths libraries differ: Windows' and
-/// glibc's sin, exp and atan2 may round differently in the last bit.)
-fn assert_equal_to_linux64(platform: &str, linux: &[Vec<f64>], other: &[Vec<f64>]) {
+/// Every output of `other` against linux64's, as `setting` says: to 1e-12
+/// relative, |a - b| <= 1e-12 max(|a|, |b|, s), with s the output's
+/// largest magnitude over the run, so that values passing through zero (y,
+/// yaw, thrust) are compared relative to their scale (the maths libraries
+/// differ: Windows' and glibc's sin, exp and atan2 may round differently in
+/// the last bit); or within the accuracy budget.
+fn assert_equal_to_linux64(
+    platform: &str,
+    setting: &Setting,
+    linux: &[Vec<f64>],
+    other: &[Vec<f64>],
+) {
     for (j, name) in OUTPUTS.iter().enumerate() {
         let scale = linux.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
+        let rms = (linux.iter().map(|r| r[j] * r[j]).sum::<f64>() / linux.len() as f64).sqrt();
+        let budget = match *name {
+            "x" | "y" => 1e-3,
+            "yaw" => 1e-3,
+            _ => 0.05 * rms,
+        };
         let mut worst = 0.0f64;
         for (k, (a, b)) in linux.iter().zip(other).enumerate() {
             let (a, b) = (a[j], b[j]);
-            let tol = 1e-12 * a.abs().max(b.abs()).max(scale);
+            let tol = match setting.within {
+                Within::Rounding => 1e-12 * a.abs().max(b.abs()).max(scale),
+                Within::Budget => budget,
+            };
             assert!(
                 (a - b).abs() <= tol,
-                "{platform}: {name} after step {k}: {b:e}, linux64 {a:e}"
+                "{platform}, {}: {name} after step {k}: {b:e}, linux64 {a:e}",
+                setting.name
             );
             worst = worst.max((a - b).abs() / scale);
         }
         eprintln!(
-            "{platform}: {name} within {worst:.1e} of linux64 (relative to its largest value)"
+            "{platform}, {}: {name} within {worst:.1e} of linux64 (relative to its largest value)",
+            setting.name
         );
     }
 }
@@ -208,7 +261,6 @@ fn win64_under_wine_equals_linux64() {
 fn win64_equals_linux64(fish: &Fish) {
     let dir = work_dir(&format!("{}-win64", fish.id()));
     unzip(fish.fmu, &dir);
-    let linux = linux64_rows(fish, &dir);
 
     let bin = dir.join("binaries/win64");
     let exe = bin.join("cosim.exe");
@@ -222,18 +274,26 @@ fn win64_equals_linux64(fish: &Fish) {
     run(&mut cc, "the bcryptprimitives stand-in");
 
     let prefix = dir.join("wineprefix");
-    let out = run(
-        Command::new("wine")
-            .current_dir(&bin)
-            .arg("cosim.exe")
-            .args(run_args(fish, &format!("{}.dll", fish.id())))
-            .env("WINEPREFIX", &prefix)
-            .env("WINEDEBUG", "-all")
-            .env("WINEDLLOVERRIDES", "bcryptprimitives=n;mscoree,mshtml=")
-            .env("COSIM_PRINT", "1"),
-        "cosim.exe under wine",
-    );
-    assert_equal_to_linux64(&format!("{} win64", fish.id()), &linux, &rows(&out));
+    for setting in &SETTINGS {
+        let linux = linux64_rows(fish, &dir, setting);
+        let out = run(
+            Command::new("wine")
+                .current_dir(&bin)
+                .arg("cosim.exe")
+                .args(run_args(fish, &format!("{}.dll", fish.id()), setting))
+                .env("WINEPREFIX", &prefix)
+                .env("WINEDEBUG", "-all")
+                .env("WINEDLLOVERRIDES", "bcryptprimitives=n;mscoree,mshtml=")
+                .env("COSIM_PRINT", "1"),
+            "cosim.exe under wine",
+        );
+        assert_equal_to_linux64(
+            &format!("{} win64", fish.id()),
+            setting,
+            &linux,
+            &rows(&out),
+        );
+    }
 }
 
 #[test]
@@ -246,20 +306,23 @@ fn aarch64_under_qemu_equals_linux64() {
 fn aarch64_equals_linux64(fish: &Fish) {
     let dir = work_dir(&format!("{}-aarch64", fish.id()));
     unzip(fish.fmu, &dir);
-    let linux = linux64_rows(fish, &dir);
 
     let exe = dir.join("cosim-aarch64");
     build_importer("aarch64-linux-gnu-gcc", &exe, &["-ldl", "-lm"]);
     let lib = dir.join(format!("binaries/aarch64-linux/{}.so", fish.id()));
-    let out = run(
-        Command::new("qemu-aarch64-static")
-            .args(["-L", "/usr/aarch64-linux-gnu"])
-            .arg(&exe)
-            .args(run_args(fish, lib.to_str().expect("path")))
-            .env("COSIM_PRINT", "1"),
-        "cosim under qemu-aarch64",
-    );
-    assert_equal_to_linux64(&format!("{} aarch64-linux", fish.id()), &linux, &rows(&out));
+    for setting in &SETTINGS {
+        let linux = linux64_rows(fish, &dir, setting);
+        let out = run(
+            Command::new("qemu-aarch64-static")
+                .args(["-L", "/usr/aarch64-linux-gnu"])
+                .arg(&exe)
+                .args(run_args(fish, lib.to_str().expect("path"), setting))
+                .env("COSIM_PRINT", "1"),
+            "cosim under qemu-aarch64",
+        );
+        let platform = format!("{} aarch64-linux", fish.id());
+        assert_equal_to_linux64(&platform, setting, &linux, &rows(&out));
+    }
 }
 
 /// The dynamic symbols a library defines, by binutils' objdump.
