@@ -51,10 +51,7 @@ const SETTLE: f64 = 2.0;
 const LINKS: [usize; 5] = [2, 4, 8, 16, 32];
 
 /// The reference setting: RK4 at 1 ms.
-const RK4: Params = Params {
-    tolerance: 0.0,
-    ..Params::DEFAULT
-};
+const RK4: Params = Params::RK4_REFERENCE;
 
 /// A fish on its steady swimming cycle.
 fn settled(fish: Result<Fish, fish::model::ModelError>) -> Fish {

@@ -188,22 +188,34 @@ const STATE_LEN: usize = 12 + 2 * 2 + 1;
 
 /// `fmi2DoStep` of `h` seconds after 10 warm-up steps, 100 steps counted.
 fn do_step_heap(h: f64, tolerance: f64, select: Option<fish::table::Var>) -> Heap {
+    do_step_heap_with(h, tolerance, select, |_, _| {})
+}
+
+/// As [`do_step_heap`], with `before(c, k)` called before the k-th doStep
+/// (counted too).
+fn do_step_heap_with(
+    h: f64,
+    tolerance: f64,
+    select: Option<fish::table::Var>,
+    before: impl Fn(fmi2Component, usize),
+) -> Heap {
     let (name, g) = strings();
     let cb = callbacks();
     let c = instantiate_with_tolerance(&name, &g, &cb, tolerance, select);
     let mut t = 0.0;
-    let step = |t: &mut f64| {
+    let step = |t: &mut f64, k: usize| {
+        before(c, k);
         // SAFETY: a live, initialized instance.
         let s = unsafe { fmi2DoStep(c, *t, h, fmi2True as fmi2Boolean) };
         assert_eq!(s, OK);
         *t += h;
     };
-    for _ in 0..10 {
-        step(&mut t);
+    for k in 0..10 {
+        step(&mut t, k);
     }
     let ((), heap) = counting(|| {
-        for _ in 0..STEPS {
-            step(&mut t);
+        for k in 0..STEPS {
+            step(&mut t, k);
         }
     });
     // SAFETY: a live instance, freed once.
@@ -256,31 +268,13 @@ fn do_step_allocates_nothing_after_warm_up() {
 /// waves have been seen.
 #[test]
 fn a_new_wave_at_every_step_allocates_nothing() {
-    let (name, g) = strings();
-    let cb = callbacks();
+    let vr = fish::table::Var::Wavelength.vr();
     let default_tolerance = fish::model::Params::DEFAULT.tolerance;
-    let c = instantiate_with_tolerance(&name, &g, &cb, default_tolerance, None);
-    let (h, vr) = (0.01, fish::table::Var::Wavelength.vr());
-    let mut t = 0.0;
-    let step = |t: &mut f64, k: usize| {
+    let heap = do_step_heap_with(0.01, default_tolerance, None, |c, k| {
         let wavelength = if k % 2 == 0 { 0.74 } else { 0.75 };
         // SAFETY: a live, initialized instance; one value for one reference.
-        unsafe {
-            assert_eq!(fmi2SetReal(c, &vr, 1, &wavelength), OK);
-            assert_eq!(fmi2DoStep(c, *t, h, fmi2True as fmi2Boolean), OK);
-        }
-        *t += h;
-    };
-    for k in 0..10 {
-        step(&mut t, k);
-    }
-    let ((), heap) = counting(|| {
-        for k in 0..STEPS {
-            step(&mut t, k);
-        }
+        assert_eq!(unsafe { fmi2SetReal(c, &vr, 1, &wavelength) }, OK);
     });
-    // SAFETY: a live instance, freed once.
-    unsafe { fmi2FreeInstance(c) };
     println!("fmi2DoStep with a new wavelength at every step: {heap:?}");
     assert_eq!(heap.allocs, 0, "{heap:?}");
 }

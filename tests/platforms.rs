@@ -226,8 +226,7 @@ fn assert_equal_to_linux64(
         let scale = linux.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
         let rms = (linux.iter().map(|r| r[j] * r[j]).sum::<f64>() / linux.len() as f64).sqrt();
         let budget = match *name {
-            "x" | "y" => 1e-3,
-            "yaw" => 1e-3,
+            "x" | "y" | "yaw" => 1e-3,
             _ => 0.05 * rms,
         };
         let mut worst = 0.0f64;
