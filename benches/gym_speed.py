@@ -2,7 +2,7 @@
 vectorised on all, where the time of a step goes, and the cost of a reset.
 
     FISH_FMU=target/fmu/fish.fmu PYTHONPATH=python .venv/bin/python benches/gym_speed.py
-        [--env FishWaypoint-v0] [--steps 200] [--reps 15] [--vector-steps 1500]
+        [--env FishWaypoint-v0] [--steps 200] [--reps 15] [--vector-steps 3000] [--rounds 9]
         [--set NAME=VALUE ...] [--skip-vector]
 
 1. One core, CPU time per control step (time.process_time, so other
@@ -34,14 +34,22 @@ vectorised on all, where the time of a step goes, and the cost of a reset.
    environment's constructor (extraction, instantiation, the warm-up swim).
 
 3. Vectorised, wall-clock steps per second (environment steps, summed over
-   the sub-environments) over ``--vector-steps`` vector steps each, three
-   rounds alternating, medians: one environment in this process;
-   ``SyncVectorEnv`` of 2 (one process); ``AsyncVectorEnv`` of 2 and of 4
-   (one process each, shared memory). The ratio AsyncVectorEnv(2) / one
-   environment is the 2-core figure (target: at least 1.8). With each,
-   the CPU time of this process per vector step and, for the asynchronous
-   ones, of the workers per environment step (from /proc): on free cores
-   the workers' figure bounds the rate.
+   the sub-environments), in ``--rounds`` rounds; in each round every
+   config runs about ``--vector-steps`` environment steps right after as
+   many of one environment, and its rate is divided by that neighbouring
+   one-environment rate (the shared machine's speed drifts by up to 2x
+   within a minute; a ratio of neighbours is steadier). Medians over the rounds. The configs: one
+   environment in this process; ``SyncVectorEnv`` of 2 (one process);
+   ``AsyncVectorEnv`` of 2 (a process each, shared memory);
+   ``FishVectorEnv`` (fishtools.gym.vector, the ids' vector entry point) of
+   16 in one process, and of 4, 16 and 32 on two processes (this one
+   steps the first half, one worker the other), and of 16 on two
+   processes that sleep on their pipes at once (``spin=0``); and the
+   machine's own ceiling, two processes that each step 1 (or 16)
+   environments of their own, started together, exchanging no message.
+   The 2-core figure (target: at least 1.8x one core) is FishVectorEnv of
+   32 on two processes against one environment. With each, the CPU time
+   of this process and of the workers per environment step (from /proc).
 """
 
 from __future__ import annotations
@@ -178,46 +186,142 @@ def resets(env_id: str, kwargs: dict, reps: int) -> dict:
     return out
 
 
-def vector(env_id: str, kwargs: dict, vector_steps: int) -> dict:
+def vector(env_id: str, kwargs: dict, env_steps: int, rounds: int) -> dict:
+    """{config: (steps/s, ratio to one environment, parent CPU per env step,
+    workers' CPU per env step)}, medians over ``rounds``; each round runs
+    every config for about ``env_steps`` environment steps, each right
+    after as many steps of one environment, and each ratio is to that
+    neighbouring one-environment rate."""
     configs = {
         "one environment, one process": None,
-        "SyncVectorEnv of 2, one process": ("sync", 2),
-        "AsyncVectorEnv of 2, two processes": ("async", 2),
-        "AsyncVectorEnv of 4, four processes": ("async", 4),
+        "SyncVectorEnv of 2, one process": ("sync", 2, None),
+        "AsyncVectorEnv of 2, two processes": ("async", 2, None),
+        "FishVectorEnv of 16, one process": ("vector_entry_point", 16, 1),
+        "FishVectorEnv of 4, two processes": ("vector_entry_point", 4, 2),
+        "FishVectorEnv of 16, two processes": ("vector_entry_point", 16, 2),
+        "FishVectorEnv of 32, two processes": ("vector_entry_point", 32, 2),
+        "FishVectorEnv of 16, two processes, no polling": ("vector_entry_point", 16, 2, 0.0),
+        "2 processes stepping 1 each, no pipes": ("free", 2, 2),
+        "2 processes stepping 16 each, no pipes": ("free", 32, 2),
     }
     envs = {}
     for name, cfg in configs.items():
+        if cfg is not None and cfg[0] == "free":
+            envs[name] = (FreeRunners(env_id, kwargs, cfg[1] // cfg[2], cfg[2]), cfg[1])
+            continue
         if cfg is None:
             e = gymnasium.make(env_id, time_limit=1e6, **kwargs)
             e.reset(seed=0)
             envs[name] = (e, 1)
         else:
-            mode, n = cfg
+            mode, n, processes, *spin = cfg
+            extra = {} if processes is None else {"processes": processes}
+            if spin:
+                extra["spin"] = spin[0]
             e = gymnasium.make_vec(env_id, num_envs=n, vectorization_mode=mode,
-                                   time_limit=1e6, **kwargs)
+                                   time_limit=1e6, **kwargs, **extra)
             e.reset(seed=list(range(n)))
             envs[name] = (e, n)
+    def timed(name):
+        """(environment steps per second, this process's and the workers'
+        CPU per environment step) of about ``env_steps`` steps of ``name``."""
+        e, n = envs[name]
+        m = max(1, env_steps // n)
+        if isinstance(e, FreeRunners):
+            return e.rate(m), 0.0, 0.0
+        a = ACTION if n == 1 else np.tile(ACTION, (n, 1))
+        for _ in range(max(2, 40 // n)):
+            e.step(a)
+        workers = [p.pid for p in getattr(e, "processes", None) or getattr(e, "workers", [])]
+        w0 = sum(_cpu_of(pid) for pid in workers)
+        c0 = time.process_time()
+        t = time.perf_counter()
+        for _ in range(m):
+            e.step(a)
+        rate = n * m / (time.perf_counter() - t)
+        own = (time.process_time() - c0) / (n * m)
+        return rate, own, (sum(_cpu_of(pid) for pid in workers) - w0) / (n * m)
+
+    baseline = next(iter(configs))
     rates = {k: [] for k in configs}
-    cpu = {k: [] for k in configs}  # (this process per vector step, workers per env step)
-    for _ in range(3):
-        for name, (e, n) in envs.items():
-            a = ACTION if n == 1 else np.tile(ACTION, (n, 1))
-            for _ in range(20):
-                e.step(a)
-            workers = [p.pid for p in getattr(e, "processes", [])]
-            w0 = sum(_cpu_of(pid) for pid in workers)
-            c0 = time.process_time()
-            t = time.perf_counter()
-            for _ in range(vector_steps):
-                e.step(a)
-            rates[name].append(n * vector_steps / (time.perf_counter() - t))
-            own = (time.process_time() - c0) / vector_steps
-            theirs = (sum(_cpu_of(pid) for pid in workers) - w0) / (n * vector_steps)
+    ratios = {k: [] for k in configs}
+    cpu = {k: [] for k in configs}  # (this process, the workers) per environment step
+    for _ in range(rounds):
+        for name in configs:
+            if name == baseline:
+                continue
+            # the baseline right before each config: a ratio of neighbours
+            one, own, theirs = timed(baseline)
+            rates[baseline].append(one)
+            ratios[baseline].append(1.0)
+            cpu[baseline].append((own, theirs))
+            rate, own, theirs = timed(name)
+            rates[name].append(rate)
+            ratios[name].append(rate / one)
             cpu[name].append((own, theirs))
     for e, _ in envs.values():
         e.close()
-    return {k: (statistics.median(v), statistics.median(c[0] for c in cpu[k]),
-                statistics.median(c[1] for c in cpu[k])) for k, v in rates.items()}
+    med = statistics.median
+    return {k: (med(v), med(ratios[k]), med(c[0] for c in cpu[k]), med(c[1] for c in cpu[k]))
+            for k, v in rates.items()}
+
+
+class FreeRunners:
+    """``processes`` processes, each stepping ``k`` environments of its own
+    (one extracted archive per process) in turn, started together and
+    never exchanging a message: what the machine's cores give when nothing
+    is shared but the hardware."""
+
+    def __init__(self, env_id: str, kwargs: dict, k: int, processes: int):
+        import multiprocessing
+
+        self.k = k
+        self.conns, self.procs = [], []
+        for _ in range(processes):
+            parent, child = multiprocessing.Pipe()
+            p = multiprocessing.Process(target=_free_runner, args=(child, env_id, kwargs, k),
+                                        daemon=True)
+            p.start()
+            self.conns.append(parent)
+            self.procs.append(p)
+        for c in self.conns:
+            c.recv()
+
+    def rate(self, m: int) -> float:
+        """Environment steps per second of all: each steps its k
+        environments m times; the slowest one's time counts."""
+        for c in self.conns:
+            c.send(m)
+        elapsed = [c.recv() for c in self.conns]
+        return len(self.conns) * self.k * m / max(elapsed)
+
+    def close(self):
+        for c in self.conns:
+            c.send(None)
+        for p in self.procs:
+            p.join()
+
+
+def _free_runner(conn, env_id: str, kwargs: dict, k: int) -> None:
+    from fmpy import extract
+
+    from fishtools.fmu import resolve_fmu
+
+    unzip = extract(str(resolve_fmu(kwargs.get("fmu"))))
+    envs = [gymnasium.make(env_id, time_limit=1e6, unzip_dir=unzip, **kwargs) for _ in range(k)]
+    for i, e in enumerate(envs):
+        e.reset(seed=i)
+    conn.send("ready")
+    while (m := conn.recv()) is not None:
+        for e in envs:
+            e.step(ACTION)
+        t = time.perf_counter()
+        for _ in range(m):
+            for e in envs:
+                e.step(ACTION)
+        conn.send(time.perf_counter() - t)
+    for e in envs:
+        e.close()
 
 
 def _cpu_of(pid: int) -> float:
@@ -231,15 +335,25 @@ def main(argv=None) -> int:
     p.add_argument("--env", default="FishWaypoint-v0")
     p.add_argument("--steps", type=int, default=200, help="control steps per timed block")
     p.add_argument("--reps", type=int, default=15, help="timed blocks of each kind")
-    p.add_argument("--vector-steps", type=int, default=1500,
-                   help="vector steps per timed round")
+    p.add_argument("--vector-steps", type=int, default=3000,
+                   help="environment steps of each vectorised config per round")
+    p.add_argument("--rounds", type=int, default=9, help="rounds of the vectorised configs")
     p.add_argument("--set", nargs="*", default=[], metavar="NAME=VALUE",
                    help="FMU parameters, e.g. tolerance=1e-6")
     p.add_argument("--skip-vector", action="store_true")
+    p.add_argument("--vector-only", action="store_true", help="only the vectorised configs")
     a = p.parse_args(argv)
     kwargs = {"parameters": a.set} if a.set else {}
     print(f"{a.env}, control period 0.1 s (ten 10 ms doSteps), {os.cpu_count()} CPUs"
           + (f", FMU parameters {a.set}" if a.set else ""))
+    if not a.vector_only:
+        one_core_and_resets(a, kwargs)
+    if not a.skip_vector:
+        vectorised(a, kwargs)
+    return 0
+
+
+def one_core_and_resets(a, kwargs) -> None:
     t = one_core(a.env, kwargs, a.steps, a.reps)
     print(f"\n1. one core: CPU per control step, medians of {a.reps} blocks of {a.steps}")
     for k, v in t.items():
@@ -260,18 +374,20 @@ def main(argv=None) -> int:
     fresh = r["instantiate + setup + initialize + terminate + free"]
     print(f"   a fresh instance costs {fresh / r['env.reset(seed=...)']:.0f}x env.reset(seed=...), "
           f"{fresh / r['fmi2SetFMUstate alone']:.0f}x fmi2SetFMUstate")
-    if not a.skip_vector:
-        v = vector(a.env, kwargs, a.vector_steps)
-        print(f"\n3. vectorised: wall-clock environment steps per second, medians of 3 rounds "
-              f"of {a.vector_steps} vector steps")
-        one = v["one environment, one process"][0]
-        for k, (x, own, theirs) in v.items():
-            line = f"   {k:40s} {x:8.0f} steps/s  ({x / one:.2f}x one); CPU: this process " \
-                   f"{own * 1e6:6.0f} us per vector step"
-            if theirs:
-                line += f", the workers {theirs * 1e6:5.0f} us per environment step"
-            print(line)
-    return 0
+
+
+def vectorised(a, kwargs) -> None:
+    v = vector(a.env, kwargs, a.vector_steps, a.rounds)
+    print(f"\n3. vectorised: wall-clock environment steps per second, medians of {a.rounds} "
+          f"rounds of about {a.vector_steps} environment steps each; the ratio to one "
+          "environment is the median of the ratios to the one measured right before")
+    for k, (x, ratio, own, theirs) in v.items():
+        line = f"   {k:40s} {x:8.0f} steps/s  ({ratio:.2f}x one)"
+        if own:
+            line += f"; CPU per environment step: this process {own * 1e6:5.0f} us"
+        if theirs:
+            line += f", the workers {theirs * 1e6:5.0f} us"
+        print(line)
 
 
 if __name__ == "__main__":

@@ -390,8 +390,11 @@ def test_control_period_is_an_argument(fmu_path):
 
 # ---- vector environments ----------------------------------------------------------
 
-@pytest.mark.parametrize("mode", ["sync", "async"])
+@pytest.mark.parametrize("mode", ["sync", "async", "vector_entry_point"])
 def test_vector_envs_equal_single_ones(fmu_path, env, mode):
+    # vector_entry_point: fishtools.gym.vector's, 3 environments in blocks
+    # of 2 and 1 on the 2 CPUs (python/tests/test_gym_vector.py compares it
+    # with SyncVectorEnv in every autoreset mode).
     n, steps, seeds = 3, 12, [31, 32, 33]
     venv = gymnasium.make_vec("FishWaypoint-v0", num_envs=n, vectorization_mode=mode,
                               fmu=str(fmu_path))

@@ -77,7 +77,12 @@ class FishEnv(gymnasium.Env):
       swim (default 10 s at the FMU's start inputs, tbf 1 Hz straight
       ahead, a state every second);
     - ``energy_weight``: reward per joule of electrical energy drawn;
-    - ``render_mode``: None, ``"rgb_array"`` or ``"human"``.
+    - ``render_mode``: None, ``"rgb_array"`` or ``"human"``;
+    - ``unzip_dir``: the archive ``fmu`` already extracted there, to load
+      instead of extracting it again (the caller removes it after
+      :meth:`close`). Environments of one process that share it share one
+      loaded copy of the FMU's code, each with its own instance, and skip
+      an extraction each.
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 10}
@@ -100,6 +105,7 @@ class FishEnv(gymnasium.Env):
         warmup_inputs: Mapping[str, float] | None = None,
         energy_weight: float = 0.01,
         render_mode: str | None = None,
+        unzip_dir: str | os.PathLike | None = None,
     ):
         super().__init__()
         control_period = _positive("control_period", control_period)
@@ -132,7 +138,7 @@ class FishEnv(gymnasium.Env):
         self._states: list = []
         self._renderer = None
         self._closed = False
-        fish = FishFMU(fmu, instance_name=type(self).__name__)
+        fish = FishFMU(fmu, instance_name=type(self).__name__, unzip_dir=unzip_dir)
         self._fish = fish
         self.fmu_path = fish.path
         variables = fish.variables
@@ -333,25 +339,7 @@ class FishEnv(gymnasium.Env):
         return [0.5 * ((1.0 - x) * lo + (1.0 + x) * hi) for x, lo, hi in zip(a, self._lo, self._hi)]
 
     def _check_action(self, action) -> np.ndarray:
-        try:
-            a = np.asarray(action, dtype=np.float64)
-        except (TypeError, ValueError):
-            raise InvalidAction(
-                f"action {action!r} is not an array of numbers; expected shape "
-                f"{self.action_space.shape} ({', '.join(self.actions)}) in [-1, 1]") from None
-        if a.shape != self.action_space.shape:
-            raise InvalidAction(
-                f"action of shape {a.shape}: expected shape {self.action_space.shape} "
-                f"({', '.join(self.actions)}) in [-1, 1]")
-        # One comparison each way catches NaN too (a NaN minimum fails it).
-        if not (a.min() >= -1.0 and a.max() <= 1.0):
-            bad = [f"{n} = {v!r}" for n, v in zip(self.actions, a.tolist())
-                   if not -1.0 <= v <= 1.0]
-            what = "not a number" if np.isnan(a).any() else "outside [-1, 1]"
-            raise InvalidAction(
-                f"action {a.tolist()} has {', '.join(bad)}: {what} (the action space is "
-                f"Box(-1, 1, ({len(self.actions)},)), ordered {', '.join(self.actions)})")
-        return a
+        return check_action(action, self.actions)
 
     # ---- the Gymnasium API ----------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -545,6 +533,30 @@ class FishEnv(gymnasium.Env):
             pass
 
 
+def check_action(action, names: Sequence[str]) -> np.ndarray:
+    """``action`` as a float64 array if it is in Box(-1, 1, (len(names),)),
+    ordered as ``names``; else :class:`InvalidAction` saying what is wrong
+    (the shape, a NaN, a value outside [-1, 1]) and naming the inputs."""
+    n = len(names)
+    try:
+        a = np.asarray(action, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise InvalidAction(
+            f"action {action!r} is not an array of numbers; expected shape "
+            f"({n},) ({', '.join(names)}) in [-1, 1]") from None
+    if a.shape != (n,):
+        raise InvalidAction(
+            f"action of shape {a.shape}: expected shape ({n},) ({', '.join(names)}) in [-1, 1]")
+    # One comparison each way catches NaN too (a NaN minimum fails it).
+    if not (a.min() >= -1.0 and a.max() <= 1.0):
+        bad = [f"{name} = {v!r}" for name, v in zip(names, a.tolist()) if not -1.0 <= v <= 1.0]
+        what = "not a number" if np.isnan(a).any() else "outside [-1, 1]"
+        raise InvalidAction(
+            f"action {a.tolist()} has {', '.join(bad)}: {what} (the action space is "
+            f"Box(-1, 1, ({n},)), ordered {', '.join(names)})")
+    return a
+
+
 def _vrs(fish: FishFMU, names) -> ctypes.Array:
     refs = [fish.vr(n) for n in names]
     return (ctypes.c_uint * len(refs))(*refs)
@@ -560,4 +572,4 @@ def _positive(name: str, value) -> float:
     return v
 
 
-__all__ = ["FishEnv", "InvalidAction", "ACTION_INPUTS"]
+__all__ = ["FishEnv", "InvalidAction", "ACTION_INPUTS", "check_action"]
