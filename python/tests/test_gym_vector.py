@@ -257,3 +257,21 @@ def test_a_dead_worker_closes_the_vector_env_with_an_error(fmu_path):
     with pytest.raises(gymnasium.error.ClosedEnvironmentError):
         envs.step(np.zeros((2, 2)))
     envs.close()
+
+
+def test_an_interrupted_step_closes_the_vector_env_rather_than_desynchronise(fmu_path,
+                                                                             monkeypatch):
+    envs = FishVectorEnv(2, env_id="FishWaypoint-v0", processes=2, fmu=str(fmu_path))
+    envs.reset(seed=0)
+    worker = envs.workers[0]
+
+    def interrupted(self):
+        raise KeyboardInterrupt
+
+    # Ctrl-C while this process steps its block, the worker's reply unread
+    monkeypatch.setattr(type(envs._local), "step", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        envs.step(np.zeros((2, 2)))
+    assert envs.closed and not worker.is_alive()
+    with pytest.raises(gymnasium.error.ClosedEnvironmentError):
+        envs.step(np.zeros((2, 2)))

@@ -33,7 +33,9 @@ have stepped, that environment's episode has ended (the next step resets
 it, as after termination; with the autoreset mode disabled, reset it with
 ``reset_mask``), and ``step`` raises the error naming the environment; the
 vector environment goes on. A worker that exits closes the vector
-environment with an error naming its environments.
+environment with an error naming its environments, and so does an
+interruption (Ctrl-C) in the middle of a step, since the replies it
+left unread would put the pipes out of step.
 """
 
 from __future__ import annotations
@@ -253,17 +255,26 @@ class FishVectorEnv(VectorEnv):
     def _run(self, command: str, args: list[tuple]) -> list:
         """``command`` on every block with its arguments: sent to the
         workers, run here on block 0, then the workers' replies; every reply
-        is read before an error is raised, so the pipes stay in step."""
+        is read before an error is raised, so the pipes stay in step. An
+        interruption before they are all read (Ctrl-C) closes the vector
+        environment."""
         for b, (conn, a) in enumerate(zip(self._conns, args[1:]), start=1):
             try:
                 conn.send_bytes(pickle.dumps((command, a), pickle.HIGHEST_PROTOCOL))
             except OSError as e:
                 self._worker_exited(b, e)
         try:
-            here = getattr(self._local, command)(*args[0])
-        except _BlockError as e:
-            here = e
-        replies = [here] + [self._receive(b) for b in range(1, self.num_processes)]
+            try:
+                here = getattr(self._local, command)(*args[0])
+            except _BlockError as e:
+                here = e
+            replies = [here] + [self._receive(b) for b in range(1, self.num_processes)]
+        except BaseException:
+            # interrupted (or a worker gone) with replies unread: the pipes
+            # are out of step, so nothing more can be asked of them
+            self._shut_down()
+            self.closed = True
+            raise
         self._raise_first([(b, r) for b, r in enumerate(replies) if _is_error(r)])
         return replies
 
