@@ -27,11 +27,14 @@
 //! later have it. The test builds a stand-in DLL (tests/c/bcryptprimitives.c,
 //! test-only, never shipped) that answers from `RtlGenRandom`.
 
+#[path = "common/budget.rs"]
+mod budget;
 mod packaged;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use budget::BUDGET;
 use fish::slave::FishSlaveOf;
 use fmi_layer::guid::guid_of;
 use fmi_layer::variables::ModelInfo;
@@ -226,8 +229,9 @@ fn assert_equal_to_linux64(
         let scale = linux.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
         let rms = (linux.iter().map(|r| r[j] * r[j]).sum::<f64>() / linux.len() as f64).sqrt();
         let budget = match *name {
-            "x" | "y" | "yaw" => 1e-3,
-            _ => 0.05 * rms,
+            "x" | "y" => BUDGET.position,
+            "yaw" => BUDGET.angle,
+            _ => BUDGET.thrust * rms,
         };
         let mut worst = 0.0f64;
         for (k, (a, b)) in linux.iter().zip(other).enumerate() {
