@@ -268,7 +268,7 @@ def vector(env_id: str, kwargs: dict, env_steps: int, rounds: int) -> dict:
 
 class FreeRunners:
     """``processes`` processes, each stepping ``k`` environments of its own
-    (one extracted archive per process) in turn, started together and
+    (made as a FishVectorEnv block makes them) in turn, started together and
     never exchanging a message: what the machine's cores give when nothing
     is shared but the hardware."""
 
@@ -303,12 +303,12 @@ class FreeRunners:
 
 
 def _free_runner(conn, env_id: str, kwargs: dict, k: int) -> None:
-    from fmpy import extract
+    # the environments as FishVectorEnv's blocks make them: one extracted
+    # archive for the process, gymnasium.make for each
+    from fishtools.gym.vector import _Block
 
-    from fishtools.fmu import resolve_fmu
-
-    unzip = extract(str(resolve_fmu(kwargs.get("fmu"))))
-    envs = [gymnasium.make(env_id, time_limit=1e6, unzip_dir=unzip, **kwargs) for _ in range(k)]
+    block = _Block(env_id, k, {"time_limit": 1e6, **kwargs})
+    envs = block.envs
     for i, e in enumerate(envs):
         e.reset(seed=i)
     conn.send("ready")
@@ -320,8 +320,7 @@ def _free_runner(conn, env_id: str, kwargs: dict, k: int) -> None:
             for e in envs:
                 e.step(ACTION)
         conn.send(time.perf_counter() - t)
-    for e in envs:
-        e.close()
+    block.close()
 
 
 def _cpu_of(pid: int) -> float:

@@ -146,7 +146,7 @@ class FishVectorEnv(VectorEnv):
                 self.workers.append(p)
             described = [self._receive(b) for b in range(1, processes)]
             self._raise_first([(b, r) for b, r in enumerate(described, start=1)
-                               if _is_error(r)])
+                               if isinstance(r, _BlockError)])
         except BaseException:
             self._shut_down()
             raise
@@ -275,7 +275,7 @@ class FishVectorEnv(VectorEnv):
             self._shut_down()
             self.closed = True
             raise
-        self._raise_first([(b, r) for b, r in enumerate(replies) if _is_error(r)])
+        self._raise_first([(b, r) for b, r in enumerate(replies) if isinstance(r, _BlockError)])
         return replies
 
     def _raise_first(self, errors: list) -> None:
@@ -328,21 +328,6 @@ class FishVectorEnv(VectorEnv):
         of ``num_envs``."""
         if len(parts) == 1:
             return parts[0]
-        first = parts[0]
-        if all(p.keys() == first.keys() for p in parts):
-            # the usual case: every block has every key, so joining them
-            # is what Gymnasium's batching of all would give, unless a
-            # dtype differs between blocks (the first one's decides) or a
-            # value is nested or an object
-            out = {}
-            for key, value in first.items():
-                values = [p[key] for p in parts]
-                if isinstance(value, dict) or value.dtype == object or any(
-                        v.dtype != value.dtype for v in values):
-                    break
-                out[key] = np.concatenate(values)
-            else:
-                return out
         out = {}
         for (lo, hi), part in zip(self.blocks, parts):
             _place(out, part, lo, hi, self.num_envs)
@@ -415,10 +400,6 @@ class _BlockError(Exception):
         super().__init__(index, error)
         self.index = index
         self.error = error
-
-
-def _is_error(reply) -> bool:
-    return isinstance(reply, _BlockError)
 
 
 class _Block(VectorEnv):
